@@ -1,0 +1,1 @@
+//! sead-ppg (skeleton)

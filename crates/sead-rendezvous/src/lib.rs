@@ -1,0 +1,1 @@
+//! sead-rendezvous (skeleton)

@@ -1,0 +1,2 @@
+//! The sead command.
+fn main() {}
