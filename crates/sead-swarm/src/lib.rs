@@ -70,18 +70,67 @@ pub struct RunResult {
     pub history: Vec<f64>,
 }
 
-/// A population method (PSO, Bat, their improved variants).
+/// A population method (PSO, Bat, their improved variants). Design is up to the crate.
 pub trait Method {}
 
-/// Improved PSO with documented defaults.
-#[derive(Clone, Debug)]
+/// Unchecked parameters of the improved PSO; `Default` gives the documented defaults.
+/// `check()` turns them into the validated method.
+#[derive(Clone, Debug, Default)]
 pub struct ImprovedPsoParams {
     pub population: usize,
 }
-/// Improved Bat with documented defaults.
+impl ImprovedPsoParams {
+    pub fn check(&self) -> Result<ImprovedPso, SwarmError> {
+        todo!()
+    }
+}
+/// The validated improved PSO.
 #[derive(Clone, Debug)]
+pub struct ImprovedPso;
+impl Method for ImprovedPso {}
+
+/// Unchecked parameters of the improved Bat algorithm.
+#[derive(Clone, Debug, Default)]
 pub struct ImprovedBatParams {
     pub population: usize,
+}
+impl ImprovedBatParams {
+    pub fn check(&self) -> Result<ImprovedBat, SwarmError> {
+        todo!()
+    }
+}
+/// The validated improved Bat algorithm.
+#[derive(Clone, Debug)]
+pub struct ImprovedBat;
+impl Method for ImprovedBat {}
+
+// Likewise: PsoParams -> Pso, BatParams -> Bat.
+
+/// Unchecked Nelder-Mead parameters (paper Eqs. 27-32; epsilon = 0.001 by default).
+#[derive(Clone, Debug, Default)]
+pub struct NelderMeadParams {
+    pub tolerance: f64,
+}
+impl NelderMeadParams {
+    pub fn check(&self) -> Result<NelderMead, SwarmError> {
+        todo!()
+    }
+}
+/// The validated Nelder-Mead simplex search.
+#[derive(Clone, Debug)]
+pub struct NelderMead;
+impl NelderMead {
+    /// Minimises `f` (unbounded) from `x0` with an initial simplex of steps `initial_step`.
+    pub fn minimize<F: Fn(&[f64]) -> f64>(
+        &self,
+        f: F,
+        x0: &[f64],
+        initial_step: &[f64],
+        stop: &StopRules,
+    ) -> Result<RunResult, SwarmError> {
+        let _ = (f, x0, initial_step, stop);
+        todo!()
+    }
 }
 
 /// Runs `method` on `problem` until `stop`.
