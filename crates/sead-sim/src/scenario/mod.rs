@@ -1,0 +1,409 @@
+//! The scenario file format: serde types for one SEAD mission written in RON.
+//!
+//! A [`Scenario`] is what the file says, unchecked. [`Scenario::validate`] turns it into a
+//! [`ValidScenario`] (runtime threats, radians, turn radii, goal poses) or reports every
+//! problem found, each with its field path and, for parsed files, its line and column.
+//!
+//! Units follow the file's field names: metres (`_m`), metres per second (`_mps`), radians
+//! per second (`_radps`), seconds (`_s`), degrees (`_deg`) or radians (`_rad`). Inside the
+//! crate everything is metres, seconds and radians, headings counter-clockwise from +x.
+//!
+//! Paper Sec. 2 (task model) and Sec. 6.2 (the SEAD scenario). The format is documented
+//! field by field in `docs/scenario.md`.
+
+mod spans;
+mod validate;
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Arc;
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+pub use sead_geom::ThreatSpec;
+pub use spans::{Location, SpanIndex};
+pub use validate::{ValidArea, ValidScenario, ValidTarget, ValidUav};
+
+use crate::error::{Problem, ScenarioError};
+
+/// The paper's Sec. 6.2 SEAD scenario (a reconstruction), embedded in the binary.
+///
+/// `sead plan` with no file plans this scenario.
+pub const PAPER_SEAD_RON: &str = include_str!("../../scenarios/paper-sead.ron");
+
+/// The origin name used in messages for [`PAPER_SEAD_RON`].
+pub const PAPER_SEAD_NAME: &str = "<embedded>/paper-sead.ron";
+
+/// The paper's Sec. 6.1 single-UAV planning problem (a reconstruction), embedded.
+pub const PAPER_TABLE3_RON: &str = include_str!("../../scenarios/paper-table3.ron");
+
+/// The origin name used in messages for [`PAPER_TABLE3_RON`].
+pub const PAPER_TABLE3_NAME: &str = "<embedded>/paper-table3.ron";
+
+/// One SEAD mission as written in a scenario file (paper Sec. 2.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// A short name, used in reports.
+    pub name: String,
+    /// Free text.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// The mission area: every start, rendezvous point and target lies inside it.
+    pub area: Area,
+    /// Geodetic origin of the local frame (the point `(0, 0)`), used only by exports.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub origin: Option<GeoOrigin>,
+    /// The UAVs (paper Sec. 2.4).
+    pub uavs: Vec<UavSpec>,
+    /// The targets with their rendezvous points (paper Sec. 2.2, Table 7).
+    pub targets: Vec<TargetSpec>,
+    /// The threat regions (paper Sec. 2.3, Table 1).
+    #[serde(default)]
+    pub threats: Vec<ThreatSpec>,
+    /// Path planner settings; every field has a default.
+    #[serde(default)]
+    pub planner: PlannerSettings,
+    /// When the UAVs must arrive; simultaneous by default (the paper).
+    #[serde(default)]
+    pub arrival: ArrivalMode,
+    /// Where this scenario was read from (not part of the file).
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub source: SourceInfo,
+}
+
+/// Where a parsed scenario came from: its name and a span index of its text, used to
+/// attach lines and columns to validation problems.
+#[derive(Clone, Debug, Default)]
+pub struct SourceInfo {
+    /// File name or other origin shown in messages (`<memory>` when built in code).
+    pub origin_name: Option<String>,
+    /// The source text and the location of every value in it, when parsed from text.
+    pub spans: Option<Arc<SpanIndex>>,
+}
+
+impl PartialEq for SourceInfo {
+    /// Source information never makes two scenarios different.
+    fn eq(&self, _other: &Self) -> bool {
+        true
+    }
+}
+
+/// The rectangular mission area, metres in the local frame.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Area {
+    /// Lower-left corner `(x, y)`, metres.
+    pub min_m: [f64; 2],
+    /// Upper-right corner `(x, y)`, metres; strictly greater than `min_m` in both axes.
+    pub max_m: [f64; 2],
+}
+
+/// The geodetic position of the local frame's origin (WGS-84).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GeoOrigin {
+    /// Latitude, degrees north, in [-90, 90].
+    pub lat_deg: f64,
+    /// Longitude, degrees east, in [-180, 180].
+    pub lon_deg: f64,
+    /// Altitude above the ellipsoid, metres.
+    #[serde(default)]
+    pub alt_m: f64,
+}
+
+/// One UAV: its start pose and manoeuvrability (paper Sec. 2.4, Eqs. (1)-(2)).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct UavSpec {
+    /// Unique UAV name, e.g. `"U1"`.
+    pub uav_id: String,
+    /// Start position and heading.
+    pub start: StartSpec,
+    /// Speed range `(v_min, v_max)`, metres per second, `0 < v_min <= v_max`.
+    pub speed_range_mps: [f64; 2],
+    /// Maximum turn rate omega, radians per second (> 0); the turn radius at speed `v` is
+    /// `v / omega` (paper Eq. (2)).
+    pub turn_rate_radps: f64,
+    /// Extra clearance kept from every threat, metres (>= 0; default none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub safety_radius_m: Option<f64>,
+}
+
+/// A start pose. Give the heading exactly once, in degrees or in radians, counter-clockwise
+/// from +x (east).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StartSpec {
+    /// Start position `(x, y)`, metres.
+    pub position_m: [f64; 2],
+    /// Start heading, degrees counter-clockwise from +x.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_deg: Option<f64>,
+    /// Start heading, radians counter-clockwise from +x.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_rad: Option<f64>,
+}
+
+/// A target and its rendezvous points (paper Sec. 2.2, Table 7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TargetSpec {
+    /// Unique target name, e.g. `"Tar1"`.
+    pub target_id: String,
+    /// Target position `(x, y)`, metres.
+    pub position_m: [f64; 2],
+    /// Attack radius, metres (> 0): every rendezvous point lies within it.
+    pub attack_radius_m: f64,
+    /// The rendezvous points, one per assigned UAV (at least one).
+    pub rendezvous: Vec<RendezvousSpec>,
+}
+
+/// A rendezvous point: where one UAV must arrive, and its terminal attack heading.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RendezvousSpec {
+    /// The UAV assigned to this point (must name a UAV in `uavs`).
+    pub uav_id: String,
+    /// Rendezvous position `(x, y)`, metres.
+    pub position_m: [f64; 2],
+    /// Terminal attack heading, degrees counter-clockwise from +x (Table 7's "terminal angle").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attack_heading_deg: Option<f64>,
+    /// Terminal attack heading, radians counter-clockwise from +x.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attack_heading_rad: Option<f64>,
+}
+
+/// Which path-point generator plans each UAV's waypoints (paper Sec. 4, Sec. 6.1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
+pub enum PlannerMethod {
+    /// SI-PPG with the improved Bat algorithm (the paper's choice for Sec. 6.2).
+    #[default]
+    IbatsPpg,
+    /// SI-PPG with improved particle swarm optimisation.
+    IpsoPpg,
+    /// Rapidly-exploring random tree.
+    Rrt,
+    /// Bidirectional extended RRT.
+    Berrt,
+    /// Self-adaptive step RRT.
+    SasRrt,
+    /// RRT* (asymptotically optimal RRT).
+    RrtStar,
+}
+
+impl PlannerMethod {
+    /// Every method, in the paper's Table 3 order.
+    pub const ALL: [PlannerMethod; 6] = [
+        PlannerMethod::IbatsPpg,
+        PlannerMethod::IpsoPpg,
+        PlannerMethod::Rrt,
+        PlannerMethod::Berrt,
+        PlannerMethod::SasRrt,
+        PlannerMethod::RrtStar,
+    ];
+
+    /// The method's name as written in scenario files, e.g. `IbatsPpg`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerMethod::IbatsPpg => "IbatsPpg",
+            PlannerMethod::IpsoPpg => "IpsoPpg",
+            PlannerMethod::Rrt => "Rrt",
+            PlannerMethod::Berrt => "Berrt",
+            PlannerMethod::SasRrt => "SasRrt",
+            PlannerMethod::RrtStar => "RrtStar",
+        }
+    }
+
+    /// The method is a swarm-based path point generator (uses `waypoints`, `population`,
+    /// `iterations`), not an RRT.
+    pub fn is_swarm(self) -> bool {
+        matches!(self, PlannerMethod::IbatsPpg | PlannerMethod::IpsoPpg)
+    }
+}
+
+/// Path planner settings. Defaults follow the paper's Sec. 6.1 experiment.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerSettings {
+    /// The planner (default `IbatsPpg`).
+    pub method: PlannerMethod,
+    /// Number of intermediate waypoints L of a swarm individual (default 5, >= 1).
+    pub waypoints: u32,
+    /// Swarm population N_P (default 200, paper Sec. 6.1; >= 2).
+    pub population: u32,
+    /// Swarm iterations (default 100, paper Sec. 6.1; >= 1).
+    pub iterations: u32,
+    /// Master seed of every random stream (default 1). Same seed, same result.
+    pub seed: u64,
+    /// RRT-family settings (used by `Rrt`, `Berrt`, `SasRrt`, `RrtStar`).
+    pub rrt: RrtSettings,
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        Self {
+            method: PlannerMethod::default(),
+            waypoints: 5,
+            population: 200,
+            iterations: 100,
+            seed: 1,
+            rrt: RrtSettings::default(),
+        }
+    }
+}
+
+/// RRT-family settings. Defaults are the paper's Sec. 6.1 values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct RrtSettings {
+    /// Extension step, metres (default 150; SAS-RRT's minimum step).
+    pub step_m: f64,
+    /// SAS-RRT's maximum step, metres (default 300, >= `step_m`).
+    pub max_step_m: f64,
+    /// Maximum number of iterations (default 500).
+    pub iterations: u32,
+    /// Goal tolerance ("search accuracy"), metres (default 200).
+    pub goal_tolerance_m: f64,
+}
+
+impl Default for RrtSettings {
+    fn default() -> Self {
+        Self {
+            step_m: 150.0,
+            max_step_m: 300.0,
+            iterations: 500,
+            goal_tolerance_m: 200.0,
+        }
+    }
+}
+
+/// When the UAVs must reach their rendezvous points (paper Sec. 5).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub enum ArrivalMode {
+    /// All UAVs arrive at the same time, the ETA (the paper, Eq. (19)).
+    #[default]
+    Simultaneous,
+    /// UAV `uav_id` arrives `offsets_s[uav_id]` seconds after the common time (missing
+    /// UAVs: 0 s). Offsets are finite and >= 0.
+    Offsets {
+        /// Arrival offset per UAV id, seconds.
+        offsets_s: BTreeMap<String, f64>,
+    },
+}
+
+/// The RON options every scenario is read with: `implicit_some` (write `origin: (..)`,
+/// not `origin: Some((..))`).
+pub fn ron_options() -> ron::Options {
+    ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+}
+
+/// Parses scenario text. `origin_name` names the text in messages (a file name).
+///
+/// Syntax, unknown or missing fields and wrong types are reported here with the field path
+/// and the line and column; call [`Scenario::validate`] for the semantic checks.
+///
+/// # Errors
+/// [`ScenarioError::Parse`] for the first syntax or type error.
+pub fn parse_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioError> {
+    let spans = Arc::new(SpanIndex::new(text));
+    let options = ron_options();
+    let mut de = ron::Deserializer::from_str_with_options(text, &options)
+        .map_err(|e| parse_error(e, String::new(), origin_name, &spans))?;
+    let scenario: Result<Scenario, _> = serde_path_to_error::deserialize(&mut de);
+    let mut scenario = match scenario {
+        Ok(s) => s,
+        Err(e) => {
+            let field_path = path_string(e.path());
+            let spanned = de.span_error(e.into_inner());
+            return Err(parse_error(spanned, field_path, origin_name, &spans));
+        }
+    };
+    de.end()
+        .map_err(|e| parse_error(de.span_error(e), String::new(), origin_name, &spans))?;
+    scenario.source = SourceInfo {
+        origin_name: Some(origin_name.to_owned()),
+        spans: Some(spans),
+    };
+    Ok(scenario)
+}
+
+/// Reads and parses the scenario file at `path`.
+///
+/// # Errors
+/// [`ScenarioError::Io`] when the file cannot be read, [`ScenarioError::Parse`] as in
+/// [`parse_str`].
+pub fn load_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse_str(&text, &path.display().to_string())
+}
+
+/// The embedded paper SEAD scenario, parsed (not validated).
+///
+/// # Errors
+/// None in practice: the embedded file is checked by the crate's tests.
+pub fn paper_sead() -> Result<Scenario, ScenarioError> {
+    parse_str(PAPER_SEAD_RON, PAPER_SEAD_NAME)
+}
+
+/// The embedded paper Sec. 6.1 scenario, parsed (not validated).
+///
+/// # Errors
+/// None in practice: the embedded file is checked by the crate's tests.
+pub fn paper_table3() -> Result<Scenario, ScenarioError> {
+    parse_str(PAPER_TABLE3_RON, PAPER_TABLE3_NAME)
+}
+
+/// The JSON schema of the scenario format, pretty-printed.
+pub fn json_schema() -> String {
+    let schema = schemars::schema_for!(Scenario);
+    // Serialising a schema (a JSON value) cannot fail.
+    serde_json::to_string_pretty(&schema).unwrap_or_default()
+}
+
+/// A serde_path_to_error path written the way this crate names fields:
+/// `uavs[2].speed_range_mps` (enum variant names are left out).
+fn path_string(path: &serde_path_to_error::Path) -> String {
+    let mut out = String::new();
+    for seg in path {
+        match seg {
+            serde_path_to_error::Segment::Seq { index } => {
+                out.push_str(&format!("[{index}]"));
+            }
+            serde_path_to_error::Segment::Map { key } => {
+                if !out.is_empty() {
+                    out.push('.');
+                }
+                out.push_str(key);
+            }
+            serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {}
+        }
+    }
+    out
+}
+
+fn parse_error(
+    e: ron::error::SpannedError,
+    field_path: String,
+    origin_name: &str,
+    spans: &SpanIndex,
+) -> ScenarioError {
+    let location = spans.location_at(
+        (e.span.start.line, e.span.start.col),
+        (e.span.end.line, e.span.end.col),
+    );
+    ScenarioError::Parse(Box::new(Problem::parse(
+        origin_name,
+        field_path,
+        location,
+        e.code.to_string(),
+    )))
+}

@@ -1,0 +1,178 @@
+//! A human-readable summary of a checked scenario: what `sead check` prints.
+
+use std::fmt::{self, Write as _};
+
+use sead_geom::ThreatKind;
+
+use crate::scenario::{ArrivalMode, ValidScenario};
+
+/// Counts of threats by shape.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ThreatCounts {
+    /// Circles.
+    pub circles: usize,
+    /// Equilateral triangles.
+    pub triangles: usize,
+    /// Ellipses.
+    pub ellipses: usize,
+    /// Convex polygons.
+    pub polygons: usize,
+}
+
+impl ThreatCounts {
+    /// Counts the threats of `scenario` by shape.
+    pub fn of(scenario: &ValidScenario) -> Self {
+        let mut c = ThreatCounts::default();
+        for t in scenario.threats() {
+            match t.kind() {
+                ThreatKind::Circle => c.circles += 1,
+                ThreatKind::Triangle => c.triangles += 1,
+                ThreatKind::Ellipse => c.ellipses += 1,
+                ThreatKind::Polygon => c.polygons += 1,
+            }
+        }
+        c
+    }
+
+    /// Total number of threats.
+    pub fn total(&self) -> usize {
+        self.circles + self.triangles + self.ellipses + self.polygons
+    }
+}
+
+/// The summary of a checked scenario, displayed as a few lines of text.
+///
+/// ```
+/// use sead_sim::scenario::{parse_str, PAPER_SEAD_RON};
+/// use sead_sim::summary::Summary;
+/// let valid = parse_str(PAPER_SEAD_RON, "paper-sead.ron").unwrap().validate().unwrap();
+/// let text = Summary(&valid).to_string();
+/// assert!(text.contains("8 UAVs"));
+/// assert!(text.contains("20 threats"));
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Summary<'a>(pub &'a ValidScenario);
+
+impl fmt::Display for Summary<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = self.0;
+        writeln!(f, "scenario {:?} ({})", s.name(), s.origin_name())?;
+        if let Some(d) = s.description() {
+            writeln!(f, "  {d}")?;
+        }
+        let a = s.area();
+        writeln!(
+            f,
+            "area: [{}, {}] x [{}, {}] m ({:.1} km x {:.1} km)",
+            a.min.x,
+            a.max.x,
+            a.min.y,
+            a.max.y,
+            a.width_m() / 1000.0,
+            a.height_m() / 1000.0
+        )?;
+        if let Some(o) = s.origin() {
+            writeln!(
+                f,
+                "origin: lat {} deg, lon {} deg, alt {} m",
+                o.lat_deg, o.lon_deg, o.alt_m
+            )?;
+        }
+        writeln!(f, "{} UAVs:", s.uavs().len())?;
+        writeln!(
+            f,
+            "  {:<6} {:>17} {:>9} {:>10} {:>9} {:>8}  {:<18} {:<22}",
+            "uav",
+            "speed m/s",
+            "omega",
+            "r_min m",
+            "r_max m",
+            "safety",
+            "start (x, y) hdg",
+            "goal (x, y) hdg"
+        )?;
+        for u in s.uavs() {
+            let start = format!(
+                "({:.0}, {:.0}) {:.0}°",
+                u.start.position.x,
+                u.start.position.y,
+                u.start.heading_rad.to_degrees()
+            );
+            let goal = format!(
+                "({:.0}, {:.0}) {:.0}°",
+                u.goal.position.x,
+                u.goal.position.y,
+                u.goal.heading_rad.to_degrees()
+            );
+            writeln!(
+                f,
+                "  {:<6} {:>7.1} - {:>7.1} {:>9.5} {:>10.1} {:>9.1} {:>8.1}  {:<18} {:<22} -> {}",
+                u.uav_id,
+                u.speed_min_mps,
+                u.speed_max_mps,
+                u.turn_rate_radps,
+                u.r_min_m(),
+                u.r_max_m(),
+                u.safety_radius_m,
+                start,
+                goal,
+                u.target_id
+            )?;
+        }
+        writeln!(f, "{} targets:", s.targets().len())?;
+        for t in s.targets() {
+            let uavs: Vec<&str> = t
+                .uav_indices
+                .iter()
+                .filter_map(|&i| s.uavs().get(i).map(|u| u.uav_id.as_str()))
+                .collect();
+            writeln!(
+                f,
+                "  {:<6} at ({:.0}, {:.0}) m, attack radius {:.0} m, attacked by {}",
+                t.target_id,
+                t.position.x,
+                t.position.y,
+                t.attack_radius_m,
+                uavs.join(", ")
+            )?;
+        }
+        let c = ThreatCounts::of(s);
+        writeln!(
+            f,
+            "{} threats: {} circles, {} triangles, {} ellipses, {} polygons",
+            c.total(),
+            c.circles,
+            c.triangles,
+            c.ellipses,
+            c.polygons
+        )?;
+        let p = s.planner();
+        let mut planner = format!("planner: {}", p.method.name());
+        if p.method.is_swarm() {
+            let _ = write!(
+                planner,
+                ", {} waypoints, population {}, {} iterations",
+                p.waypoints, p.population, p.iterations
+            );
+        } else {
+            let _ = write!(
+                planner,
+                ", step {} m (max {} m), {} iterations, goal tolerance {} m",
+                p.rrt.step_m, p.rrt.max_step_m, p.rrt.iterations, p.rrt.goal_tolerance_m
+            );
+        }
+        let _ = write!(planner, ", seed {}", p.seed);
+        writeln!(f, "{planner}")?;
+        match s.arrival() {
+            ArrivalMode::Simultaneous => writeln!(f, "arrival: simultaneous"),
+            ArrivalMode::Offsets { .. } => {
+                let offsets: Vec<String> = s
+                    .uavs()
+                    .iter()
+                    .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
+                    .collect();
+                writeln!(f, "arrival: offsets {}", offsets.join(", "))
+            }
+        }
+    }
+}
