@@ -1,127 +1,64 @@
 //! # sead-dubins
 //!
-//! SKELETON: the public API below is the contract other crates code against; bodies marked
-//! `todo!()` are being implemented (issue 4). Metres and radians throughout.
-#![allow(missing_docs)]
+//! Exact, fast Dubins paths (Paper Sec. 2.4, Eq. (1)-(2); Sec. 3, Eq. (3), Table 2,
+//! Figs. 4-6): the shortest paths of bounded curvature between two poses for a vehicle that
+//! flies forward at constant speed, as used to smooth a UAV's waypoint polyline into a
+//! flyable path.
+//!
+//! - [`DubinsPath`]: the path of one [`Word`] (LSL, LSR, RSL, RSR, RLR, LRL) or `None` when
+//!   that word has none ([`DubinsPath::with_word`]); the shortest of all
+//!   ([`DubinsPath::shortest`]) or of some ([`DubinsPath::shortest_among`]); a fast
+//!   length-only query ([`DubinsPath::shortest_length_m`]); pose at arc length, sampling,
+//!   end pose, and conversion to sead-geom [`Primitive`](sead_geom::Primitive)s (arcs with
+//!   left = positive sweep, and segments) for threat queries.
+//! - [`DubinsChain`]: shortest legs through waypoints with headings from a [`HeadingRule`]
+//!   ([`PointAtNext`] is the paper's, [`Bisector`] an alternative) and a terminal heading.
+//! - [`batch`]: many pose pairs in parallel with rayon (bit-identical for any thread count).
+//!
+//! Geometry is standard (Shkel and Lumelsky 2001): headings in radians counter-clockwise
+//! from +x, `L` turns counter-clockwise, lengths in metres; the turn radius is `r = v /
+//! omega` (Eq. (2)), chosen by the caller (the paper uses `v_max`). Degenerate input is
+//! handled: a radius that is not positive and finite, or a non-finite pose, is a typed
+//! [`DubinsError`]; coincident start and goal give the zero-length path; a goal on a turning
+//! circle gives the single arc; rounding noise never adds a full loop (turns within 1e-12
+//! rad of 0 or 2 pi are 0).
+//!
+//! This crate depends only on sead-geom: it knows nothing of threats, swarms, optimisation
+//! or UAV schedules.
+//!
+//! ```
+//! use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+//! use sead_dubins::{DubinsPath, Word};
+//! use sead_geom::Pose2;
+//!
+//! // Paper Table 2 (r = 0.4 km), in metres.
+//! let start = Pose2::new(0.0, 1000.0, FRAC_PI_2);
+//! let goal = Pose2::new(500.0, 1500.0, FRAC_PI_4);
+//! let all = DubinsPath::all_words(start, goal, 400.0)?;
+//! let km: Vec<f64> = all.iter().map(|p| p.map_or(f64::NAN, |p| p.length_m() / 1000.0)).collect();
+//! // LSL, LSR, RSL, RSR, RLR, LRL (the paper swaps the LSL and RSR labels).
+//! let expected = [5.70925, 3.19621, 0.75918, 3.26758, 4.89482, 3.63620];
+//! for (got, want) in km.iter().zip(expected) {
+//!     assert!((got - want).abs() < 1e-5);
+//! }
+//! let best = DubinsPath::shortest(start, goal, 400.0)?;
+//! assert_eq!(best.word(), Word::RSL);
+//! let end = best.pose_at(best.length_m());
+//! assert!(end.position.distance(goal.position) < 1e-6);
+//! # Ok::<(), sead_dubins::DubinsError>(())
+//! ```
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
-use sead_geom::{Point2, Pose2, Primitive};
+pub mod batch;
+mod chain;
+mod error;
+mod heading;
+mod path;
+mod solve;
+mod word;
 
-/// One of the three pieces of a Dubins word.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-pub enum SegmentKind {
-    Left,
-    Straight,
-    Right,
-}
-
-/// The six Dubins words.
-#[allow(clippy::upper_case_acronyms)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-pub enum Word {
-    LSL,
-    LSR,
-    RSL,
-    RSR,
-    RLR,
-    LRL,
-}
-
-impl Word {
-    pub const ALL: [Word; 6] = [Word::LSL, Word::LSR, Word::RSL, Word::RSR, Word::RLR, Word::LRL];
-}
-
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum DubinsError {
-    #[error("turn radius must be positive and finite, got {radius_m} m")]
-    BadRadius { radius_m: f64 },
-    #[error("{what} pose is not finite")]
-    NotFinite { what: &'static str },
-}
-
-/// A Dubins path: start pose, radius, word, three segment lengths (metres).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct DubinsPath {
-    _private: (),
-}
-
-impl DubinsPath {
-    /// The path of `word` from `start` to `goal`, or `None` when that word has none.
-    pub fn with_word(start: Pose2, goal: Pose2, radius_m: f64, word: Word) -> Result<Option<Self>, DubinsError> {
-        let _ = (start, goal, radius_m, word);
-        todo!()
-    }
-    /// The shortest of the six words (paper Eq. 3).
-    pub fn shortest(start: Pose2, goal: Pose2, radius_m: f64) -> Result<Self, DubinsError> {
-        let _ = (start, goal, radius_m);
-        todo!()
-    }
-    pub fn length_m(&self) -> f64 {
-        todo!()
-    }
-    pub fn start(&self) -> Pose2 {
-        todo!()
-    }
-    pub fn end_pose(&self) -> Pose2 {
-        todo!()
-    }
-    pub fn radius_m(&self) -> f64 {
-        todo!()
-    }
-    pub fn word(&self) -> Word {
-        todo!()
-    }
-    pub fn segment_lengths_m(&self) -> [f64; 3] {
-        todo!()
-    }
-    /// Pose at arc length `s_m` (clamped to [0, length]).
-    pub fn pose_at(&self, s_m: f64) -> Pose2 {
-        let _ = s_m;
-        todo!()
-    }
-    /// The three pieces as primitives (zero-length pieces included or skipped: documented).
-    pub fn primitives(&self) -> Vec<Primitive> {
-        todo!()
-    }
-}
-
-/// Rule for the heading at each middle waypoint of a chain.
-pub trait HeadingRule {
-    fn headings(&self, start: Pose2, waypoints: &[Point2], goal: Pose2) -> Vec<f64>;
-}
-
-/// The paper's rule (Sec. 3.1): the heading at a waypoint points at the next point.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct PointAtNext;
-
-/// Shortest Dubins legs from start through waypoints to goal.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DubinsChain {
-    _private: (),
-}
-
-impl DubinsChain {
-    pub fn through(
-        start: Pose2,
-        waypoints: &[Point2],
-        goal: Pose2,
-        radius_m: f64,
-        rule: &dyn HeadingRule,
-    ) -> Result<Self, DubinsError> {
-        let _ = (start, waypoints, goal, radius_m, rule);
-        todo!()
-    }
-    pub fn legs(&self) -> &[DubinsPath] {
-        todo!()
-    }
-    pub fn length_m(&self) -> f64 {
-        todo!()
-    }
-    pub fn pose_at(&self, s_m: f64) -> Pose2 {
-        let _ = s_m;
-        todo!()
-    }
-    pub fn primitives(&self) -> Vec<Primitive> {
-        todo!()
-    }
-}
+pub use chain::DubinsChain;
+pub use error::DubinsError;
+pub use heading::{Bisector, HeadingRule, PointAtNext};
+pub use path::DubinsPath;
+pub use word::{SegmentKind, Word};
