@@ -1,1 +1,64 @@
-//! sead-ppg (skeleton)
+//! # sead-ppg
+//!
+//! Single-UAV waypoint planning through a field of threats: the paper's swarm-intelligence
+//! path-point generation (SI-PPG, Sec. 4) and the RRT family it is compared with in Table 3
+//! (Sec. 6.1), behind one OMPL-like [`Planner`] trait.
+//!
+//! - [`PlanRequest`] (start pose, goal pose with terminal heading, threat field, turn radius
+//!   at `v_max`, safety radius) and a seeded [`sead_swarm::SwarmRng`] go in; a
+//!   [`PlanOutcome`] comes out: a [`PlanStatus`] (exact, approximate with the exposure left,
+//!   infeasible with a reason), the waypoints (start and goal included) and [`PlanStats`].
+//! - [`SwarmPlanner`] is SI-PPG over any sead-swarm method; [`ipso_ppg`] and [`ibats_ppg`]
+//!   build the paper's IPSO-PPG and IBats-PPG. Its objective is [`WaypointProblem`], the
+//!   penalty fitness of Eqs. (15)-(18) as a [`sead_swarm::Problem`].
+//! - [`Rrt`], [`BiRrt`] (BERRT), [`SasRrt`] and [`RrtStar`] with the paper's settings as
+//!   defaults; every edge is checked exactly against the threats.
+//! - [`path`] has the shared checks: exact polyline exposure, Dubins smoothing
+//!   ([`path::smooth`]) and chain exposure, and a sound disconnection test.
+//!
+//! Units: metres, radians (counter-clockwise from +x), seconds. Every random choice comes
+//! from the generator passed in; time is measured but never influences a result.
+//!
+//! This crate depends on sead-geom, sead-dubins and sead-swarm only; it must not depend on
+//! sead-rendezvous (timing) or sead-sim (scenario files): it is pure computation and fails
+//! only with the typed [`PpgError`].
+//!
+//! ```
+//! use sead_geom::{Pose2, ThreatField, ThreatSpec};
+//! use sead_ppg::{BiRrt, PlanRequest, Planner, RrtParams, path};
+//!
+//! // One 1 km disc between start and goal.
+//! let field = ThreatField::from_specs(
+//!     &[ThreatSpec::Circle { center_m: [2_000.0, 0.0], radius_m: 1_000.0 }],
+//!     0.0,
+//! ).unwrap();
+//! let req = PlanRequest::new(
+//!     Pose2::new(0.0, 0.0, 0.0),
+//!     Pose2::new(4_000.0, 0.0, 0.0),
+//!     &field,
+//!     300.0,
+//! );
+//! let planner = BiRrt::new(RrtParams::default().with_max_iterations(5_000)).unwrap();
+//! let mut rng = sead_swarm::rng_from_seed(7);
+//! let outcome = planner.plan(&req, &mut rng).unwrap();
+//! assert!(outcome.status.is_exact());
+//! assert_eq!(outcome.waypoints.first(), Some(&req.start.position));
+//! assert_eq!(outcome.waypoints.last(), Some(&req.goal.position));
+//! assert!(!path::polyline_intersects(&field, &outcome.waypoints));
+//! assert!(outcome.stats.length_m > 4_000.0);
+//! ```
+#![cfg_attr(docsrs, feature(doc_cfg))]
+
+mod error;
+pub mod path;
+mod plan;
+mod problem;
+mod rrt;
+mod swarm;
+
+pub use error::PpgError;
+pub use path::SearchBox;
+pub use plan::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner};
+pub use problem::{FitnessTerms, PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
+pub use rrt::{BiRrt, Rrt, RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt};
+pub use swarm::{SwarmPlanner, SwarmPlannerConfig, WaypointCount, ibats_ppg, ipso_ppg};

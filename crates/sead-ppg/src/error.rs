@@ -1,0 +1,51 @@
+//! Errors of this crate.
+
+use sead_dubins::DubinsError;
+use sead_geom::GeomError;
+use sead_swarm::SwarmError;
+
+/// A request or a planner configuration that cannot be planned with.
+///
+/// A request that is well formed but has no threat-free answer is *not* an error: it returns
+/// [`crate::PlanStatus::Infeasible`].
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PpgError {
+    /// A coordinate, heading or length in the request is NaN or infinite.
+    #[error("request field {what} must be finite, got {value}")]
+    NotFinite {
+        /// Which quantity.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The turn radius is zero or negative.
+    #[error("turn radius must be positive, got {radius_m} m")]
+    BadTurnRadius {
+        /// The radius given, metres.
+        radius_m: f64,
+    },
+    /// The safety radius is negative.
+    #[error("safety radius must be zero or positive, got {radius_m} m")]
+    BadSafetyRadius {
+        /// The radius given, metres.
+        radius_m: f64,
+    },
+    /// A planner parameter breaks its rule.
+    #[error("invalid planner parameter {name}: {reason}")]
+    InvalidParameter {
+        /// The parameter's name.
+        name: &'static str,
+        /// What is wrong, with the value and its unit.
+        reason: String,
+    },
+    /// Inflating the threats by the safety radius failed.
+    #[error("threat field: {0}")]
+    Geom(#[from] GeomError),
+    /// Building a Dubins chain failed.
+    #[error("dubins smoothing: {0}")]
+    Dubins(#[from] DubinsError),
+    /// The swarm method rejected the problem.
+    #[error("swarm method: {0}")]
+    Swarm(#[from] SwarmError),
+}

@@ -1,0 +1,354 @@
+//! The penalty objective of SI-PPG as a [`sead_swarm::Problem`] (paper Sec. 4.3).
+
+use rand::Rng;
+use sead_dubins::DubinsPath;
+use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, ThreatField};
+use sead_swarm::{Problem, SwarmRng};
+use serde::{Deserialize, Serialize};
+
+use crate::path::leg_primitives;
+
+/// The penalty factor delta of Eqs. (16)-(17): 1000 in the paper.
+pub const PAPER_PENALTY_DELTA: f64 = 1000.0;
+
+/// Fitness returned when a Dubins leg cannot be built (never for a validated request).
+const UNBUILDABLE_COST: f64 = 1e30;
+
+/// What the length term of the fitness measures.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum PathObjective {
+    /// The polyline length of Eq. (15) (the paper).
+    #[default]
+    Polyline,
+    /// Beyond the paper: the length of the Dubins chain through the waypoints (point-at-next
+    /// headings, the request's turn radius), with a third penalty J3 = delta x (number of
+    /// chain pieces x threats that intersect), computed only when J1 = J2 = 0, so that
+    /// smoothing cannot bring back an intrusion the polyline avoided.
+    DubinsChain,
+}
+
+/// The terms of the fitness for one decision vector (paper Eqs. 15-18).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FitnessTerms {
+    /// Polyline length d(A_S, A_1) + sum d(A_i, A_i+1) + d(A_L, A_E), metres; in
+    /// [`PathObjective::DubinsChain`] mode the chain length.
+    pub length_m: f64,
+    /// sum_i sum_j p(A_i, Thr_j): (middle waypoint, threat) pairs with the point inside
+    /// (Eqs. 10, 16).
+    pub waypoint_hits: usize,
+    /// sum over the L + 1 segments and threats of q (Eqs. 12, 17); `None` when not computed
+    /// because J1 != 0 (Eq. 18).
+    pub segment_hits: Option<usize>,
+    /// Dubins chain (piece, threat) intersections; `None` when not computed.
+    pub chain_hits: Option<usize>,
+    /// J1 = delta * waypoint_hits (Eq. 16).
+    pub j1: f64,
+    /// J2 = delta * segment_hits (Eq. 17), 0 when not computed.
+    pub j2: f64,
+    /// J3 = delta * chain_hits (Dubins mode only), 0 otherwise.
+    pub j3: f64,
+    /// length + J1 + I(J1) J2 (+ I(J1) I(J2) J3): Eq. (15) with the indicator of Eq. (18).
+    pub fitness: f64,
+}
+
+impl FitnessTerms {
+    /// J1 = J2 = 0 (and J3 = 0): the path satisfies the constraints.
+    pub fn feasible(&self) -> bool {
+        self.waypoint_hits == 0 && self.segment_hits == Some(0) && self.chain_hits.unwrap_or(0) == 0
+    }
+}
+
+/// L middle waypoints between a fixed start and goal, encoded as the 2L-vector
+/// `[x_1, y_1, ..., x_L, y_L]` (metres), with the penalty fitness of Eqs. (15)-(18).
+///
+/// `cost` allocates nothing. `feasible_individual` implements the initialisation rule of
+/// Sec. 4.3.1 (ii) with bounded work: see [`WaypointProblem::feasible_individual`].
+#[derive(Clone, Debug)]
+pub struct WaypointProblem<'f> {
+    field: &'f ThreatField,
+    start: Pose2,
+    goal: Pose2,
+    waypoint_count: usize,
+    region: Aabb,
+    bounds: Vec<[f64; 2]>,
+    penalty_delta: f64,
+    objective: PathObjective,
+    turn_radius_m: f64,
+    init_attempts: usize,
+}
+
+/// Candidate points drawn per waypoint in one constructive attempt.
+const POINT_DRAWS: usize = 8;
+
+impl<'f> WaypointProblem<'f> {
+    /// The problem of `waypoint_count` (L >= 1) middle waypoints inside `region` (Eqs. 7-8),
+    /// from `start` to `goal`, avoiding `field`.
+    ///
+    /// `turn_radius_m` is used only in [`PathObjective::DubinsChain`] mode;
+    /// `init_attempts` bounds the work of one [`Problem::feasible_individual`] call.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        field: &'f ThreatField,
+        start: Pose2,
+        goal: Pose2,
+        waypoint_count: usize,
+        region: Aabb,
+        penalty_delta: f64,
+        objective: PathObjective,
+        turn_radius_m: f64,
+        init_attempts: usize,
+    ) -> Self {
+        let mut bounds = Vec::with_capacity(2 * waypoint_count);
+        for _ in 0..waypoint_count {
+            bounds.push([region.min.x, region.max.x]);
+            bounds.push([region.min.y, region.max.y]);
+        }
+        Self {
+            field,
+            start,
+            goal,
+            waypoint_count,
+            region,
+            bounds,
+            penalty_delta,
+            objective,
+            turn_radius_m,
+            init_attempts,
+        }
+    }
+
+    /// L, the number of middle waypoints.
+    pub fn waypoint_count(&self) -> usize {
+        self.waypoint_count
+    }
+
+    /// Path point `i` of `x`: 0 is the start, L + 1 the goal.
+    #[inline]
+    fn point(&self, x: &[f64], i: usize) -> Point2 {
+        if i == 0 {
+            self.start.position
+        } else if i > self.waypoint_count {
+            self.goal.position
+        } else {
+            Point2::new(x[2 * i - 2], x[2 * i - 1])
+        }
+    }
+
+    /// The full path A_S, A_1, ..., A_L, A_E of decision vector `x`.
+    pub fn decode(&self, x: &[f64]) -> Vec<Point2> {
+        (0..self.waypoint_count + 2)
+            .map(|i| self.point(x, i))
+            .collect()
+    }
+
+    /// The fitness and its terms (paper Eqs. 15-18). Allocation free.
+    ///
+    /// `x` must have length 2L.
+    pub fn terms(&self, x: &[f64]) -> FitnessTerms {
+        let n = self.waypoint_count;
+        let delta = self.penalty_delta;
+        let mut polyline_m = 0.0;
+        for i in 0..=n {
+            polyline_m += self.point(x, i).distance(self.point(x, i + 1));
+        }
+        // Eq. (16): middle waypoints only; start and goal are checked by the planner.
+        let waypoint_hits: usize = (1..=n)
+            .map(|i| self.field.count_containing(self.point(x, i)))
+            .sum();
+        let j1 = delta * waypoint_hits as f64;
+        // Eq. (18): J2 only when J1 = 0.
+        let segment_hits = (waypoint_hits == 0).then(|| {
+            (0..=n)
+                .map(|i| {
+                    let seg =
+                        Primitive::Segment(Segment::new(self.point(x, i), self.point(x, i + 1)));
+                    self.field.count_intersecting(&seg)
+                })
+                .sum::<usize>()
+        });
+        let j2 = delta * segment_hits.unwrap_or(0) as f64;
+        let (length_m, chain_hits) = match self.objective {
+            PathObjective::Polyline => (polyline_m, None),
+            PathObjective::DubinsChain => match self.chain_terms(x, segment_hits == Some(0)) {
+                Some(v) => v,
+                None => {
+                    return FitnessTerms {
+                        length_m: UNBUILDABLE_COST,
+                        waypoint_hits,
+                        segment_hits,
+                        chain_hits: None,
+                        j1,
+                        j2,
+                        j3: 0.0,
+                        fitness: UNBUILDABLE_COST,
+                    };
+                }
+            },
+        };
+        let j3 = delta * chain_hits.unwrap_or(0) as f64;
+        FitnessTerms {
+            length_m,
+            waypoint_hits,
+            segment_hits,
+            chain_hits,
+            j1,
+            j2,
+            j3,
+            fitness: length_m + j1 + j2 + j3,
+        }
+    }
+
+    /// Dubins chain length and, when `count_hits`, its (piece, threat) intersections.
+    fn chain_terms(&self, x: &[f64], count_hits: bool) -> Option<(f64, Option<usize>)> {
+        let n = self.waypoint_count;
+        let mut pose = self.start;
+        let mut length_m = 0.0;
+        let mut hits = 0usize;
+        for i in 1..=n + 1 {
+            let next = if i == n + 1 {
+                self.goal
+            } else {
+                let p = self.point(x, i);
+                let ahead = self.point(x, i + 1);
+                Pose2::at(p, (ahead.y - p.y).atan2(ahead.x - p.x))
+            };
+            let leg = DubinsPath::shortest(pose, next, self.turn_radius_m).ok()?;
+            length_m += leg.length_m();
+            if count_hits {
+                for prim in leg_primitives(&leg).iter().flatten() {
+                    hits += self.field.count_intersecting(prim);
+                }
+            }
+            pose = next;
+        }
+        Some((length_m, count_hits.then_some(hits)))
+    }
+
+    /// A uniform point of the search box.
+    fn uniform_point(&self, rng: &mut SwarmRng) -> Point2 {
+        Point2::new(
+            self.region.min.x + rng.random::<f64>() * (self.region.max.x - self.region.min.x),
+            self.region.min.y + rng.random::<f64>() * (self.region.max.y - self.region.min.y),
+        )
+    }
+
+    fn segment_free(&self, a: Point2, b: Point2) -> bool {
+        !self
+            .field
+            .intersects(&Primitive::Segment(Segment::new(a, b)))
+    }
+
+    /// One constructive attempt; `spread` in (0, 1] scales the draw window.
+    fn construct(&self, rng: &mut SwarmRng, spread: f64, out: &mut [f64]) -> bool {
+        let n = self.waypoint_count;
+        let size = self.region.size();
+        let (half_x, half_y) = (0.5 * spread * size.x, 0.5 * spread * size.y);
+        let mut prev = self.start.position;
+        for i in 1..=n {
+            let anchor = self
+                .start
+                .position
+                .lerp(self.goal.position, i as f64 / (n + 1) as f64);
+            let mut found = false;
+            for _ in 0..POINT_DRAWS {
+                let p = Point2::new(
+                    (anchor.x + (2.0 * rng.random::<f64>() - 1.0) * half_x)
+                        .clamp(self.region.min.x, self.region.max.x),
+                    (anchor.y + (2.0 * rng.random::<f64>() - 1.0) * half_y)
+                        .clamp(self.region.min.y, self.region.max.y),
+                );
+                if self.field.contains(p) || !self.segment_free(prev, p) {
+                    continue;
+                }
+                if i == n && !self.segment_free(p, self.goal.position) {
+                    continue;
+                }
+                out[2 * i - 2] = p.x;
+                out[2 * i - 1] = p.y;
+                prev = p;
+                found = true;
+                break;
+            }
+            if !found {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+impl Problem for WaypointProblem<'_> {
+    fn bounds(&self) -> &[[f64; 2]] {
+        &self.bounds
+    }
+
+    fn cost(&self, x: &[f64]) -> f64 {
+        self.terms(x).fitness
+    }
+
+    /// The initialisation rule (paper Sec. 4.3.1 (ii)), with bounded work.
+    ///
+    /// Each of `init_attempts` attempts first draws L threat-free points uniformly in the box,
+    /// orders them along the start-goal direction and accepts them when no segment enters a
+    /// threat (rejection sampling); when that fails it *repairs* by construction: waypoint i is
+    /// drawn (up to 8 times) in a window around the point i / (L + 1) of the start-goal line,
+    /// accepted only when it is free and its segment from the previous point is free (the last
+    /// one also to the goal). The window grows from a tenth of the box to the whole box over
+    /// the attempts. At most `init_attempts * (L + 1 + 24 L)` point or segment queries.
+    /// In [`PathObjective::DubinsChain`] mode the polyline constraints are required (J1 = J2 = 0).
+    fn feasible_individual(&self, rng: &mut SwarmRng, out: &mut [f64]) -> bool {
+        let n = self.waypoint_count;
+        if out.len() != 2 * n {
+            return false;
+        }
+        let axis = self.goal.position - self.start.position;
+        let mut pts = [Point2::ORIGIN; 16];
+        for attempt in 0..self.init_attempts {
+            // Rejection sampling (only for small L, to stay allocation free).
+            if n <= pts.len() {
+                let mut ok = true;
+                for p in pts.iter_mut().take(n) {
+                    *p = self.uniform_point(rng);
+                    if self.field.contains(*p) {
+                        ok = false;
+                        break;
+                    }
+                }
+                if ok {
+                    let slice = &mut pts[..n];
+                    slice.sort_by(|a, b| {
+                        let ta = (*a - self.start.position).dot(axis);
+                        let tb = (*b - self.start.position).dot(axis);
+                        ta.total_cmp(&tb)
+                    });
+                    let mut prev = self.start.position;
+                    let mut free = true;
+                    for p in slice
+                        .iter()
+                        .copied()
+                        .chain(std::iter::once(self.goal.position))
+                    {
+                        if !self.segment_free(prev, p) {
+                            free = false;
+                            break;
+                        }
+                        prev = p;
+                    }
+                    if free {
+                        for (i, p) in slice.iter().enumerate() {
+                            out[2 * i] = p.x;
+                            out[2 * i + 1] = p.y;
+                        }
+                        return true;
+                    }
+                }
+            }
+            // Repair by construction.
+            let spread = 0.1 + 0.9 * (attempt as f64 + 1.0) / self.init_attempts as f64;
+            if self.construct(rng, spread, out) {
+                return true;
+            }
+        }
+        false
+    }
+}

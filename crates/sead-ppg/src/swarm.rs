@@ -1,0 +1,285 @@
+//! SI-PPG: swarm-intelligence path-point generation (paper Sec. 4.3, Fig. 9), generic over
+//! any sead-swarm method.
+
+use std::time::Instant;
+
+use rand::Rng;
+use rayon::prelude::*;
+use sead_swarm::{
+    ImprovedBat, ImprovedBatParams, ImprovedPso, ImprovedPsoParams, Method, StopRules, SwarmRng,
+    rng_from_seed,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::path::{chain_exposure_m, chain_intersects, free_space_connected, smooth};
+use crate::plan::{empty_stats, prepare};
+use crate::problem::{PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
+use crate::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStatus, Planner, PpgError, SearchBox};
+
+/// How many middle waypoints L the swarm planner uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum WaypointCount {
+    /// Exactly L waypoints (L >= 1).
+    Fixed(usize),
+    /// Beyond the paper, which leaves L open: run every L in `min..=max` (each with its own
+    /// generator, derived in order from the caller's) and keep the lowest fitness, ties to
+    /// the smaller L.
+    Auto {
+        /// Smallest L tried (>= 1).
+        min: usize,
+        /// Largest L tried.
+        max: usize,
+    },
+}
+
+/// Configuration of a [`SwarmPlanner`]; `Default` gives the documented defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SwarmPlannerConfig {
+    /// L, the number of middle waypoints (default: automatic, 1 to 6).
+    pub waypoints: WaypointCount,
+    /// Search box, Eqs. (7)-(8) (default 5 km each way).
+    pub search_box: SearchBox,
+    /// Penalty factor delta of Eqs. (16)-(17) (default 1000, the paper's).
+    pub penalty_delta: f64,
+    /// What the length term measures (default: the paper's polyline).
+    pub objective: PathObjective,
+    /// Iterations of the swarm method (default 100, the paper's).
+    pub max_iterations: usize,
+    /// Work bound of one feasible-individual construction (default 32 attempts).
+    pub init_attempts: usize,
+    /// Grid resolution of the disconnection proof run when no feasible path was found
+    /// (default 128 cells per side).
+    pub proof_cells: usize,
+}
+
+impl Default for SwarmPlannerConfig {
+    fn default() -> Self {
+        Self {
+            waypoints: WaypointCount::Auto { min: 1, max: 6 },
+            search_box: SearchBox::default(),
+            penalty_delta: PAPER_PENALTY_DELTA,
+            objective: PathObjective::Polyline,
+            max_iterations: 100,
+            init_attempts: 32,
+            proof_cells: 128,
+        }
+    }
+}
+
+impl SwarmPlannerConfig {
+    /// Checks every rule.
+    ///
+    /// # Errors
+    /// [`PpgError::InvalidParameter`] naming the broken field.
+    pub fn check(&self) -> Result<(), PpgError> {
+        self.search_box.check()?;
+        let bad =
+            |name: &'static str, reason: String| Err(PpgError::InvalidParameter { name, reason });
+        match self.waypoints {
+            WaypointCount::Fixed(0) => return bad("waypoints", "L must be >= 1, got 0".into()),
+            WaypointCount::Auto { min, max } if min == 0 || max < min => {
+                return bad(
+                    "waypoints",
+                    format!("need 1 <= min <= max, got {min}..={max}"),
+                );
+            }
+            _ => {}
+        }
+        if !(self.penalty_delta.is_finite() && self.penalty_delta > 0.0) {
+            return bad(
+                "penalty_delta",
+                format!("must be finite and > 0, got {}", self.penalty_delta),
+            );
+        }
+        if self.max_iterations == 0 {
+            return bad("max_iterations", "must be >= 1, got 0".into());
+        }
+        Ok(())
+    }
+}
+
+/// SI-PPG with any sead-swarm method: IPSO-PPG and IBats-PPG are two instances.
+///
+/// Paper Sec. 4.3, Fig. 9: encode L waypoints as a 2L vector (Sec. 4), bound it by the search
+/// box (Eqs. 7-8), initialise with feasible individuals (Sec. 4.3.1 (ii)), minimise the
+/// penalty fitness (Eqs. 15-18), decode the best. The outcome is [`PlanStatus::Exact`] when
+/// the polyline (and in Dubins mode the chain) enters no threat, checked exactly;
+/// [`PlanStatus::Approximate`] with the best penalised path otherwise, unless a grid flood
+/// fill proves start and goal disconnected ([`InfeasibleReason::Disconnected`]).
+#[derive(Clone, Debug)]
+pub struct SwarmPlanner<M> {
+    name: String,
+    method: M,
+    config: SwarmPlannerConfig,
+}
+
+impl<M: Method + Send + Sync> SwarmPlanner<M> {
+    /// A planner named `name` running `method` with `config`.
+    ///
+    /// # Errors
+    /// [`PpgError::InvalidParameter`] when `config` fails [`SwarmPlannerConfig::check`].
+    pub fn new(
+        name: impl Into<String>,
+        method: M,
+        config: SwarmPlannerConfig,
+    ) -> Result<Self, PpgError> {
+        config.check()?;
+        Ok(Self {
+            name: name.into(),
+            method,
+            config,
+        })
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &SwarmPlannerConfig {
+        &self.config
+    }
+
+    /// The method.
+    pub fn method(&self) -> &M {
+        &self.method
+    }
+}
+
+/// IPSO-PPG: SI-PPG with sead-swarm's improved PSO of population `population` (paper Sec. 6.1:
+/// 200) and the other parameters at their defaults.
+///
+/// # Errors
+/// The swarm parameters or `config` are invalid.
+pub fn ipso_ppg(
+    population: usize,
+    config: SwarmPlannerConfig,
+) -> Result<SwarmPlanner<ImprovedPso>, PpgError> {
+    let params = ImprovedPsoParams {
+        population,
+        ..ImprovedPsoParams::default()
+    };
+    SwarmPlanner::new("IPSO-PPG", params.check()?, config)
+}
+
+/// IBats-PPG: SI-PPG with sead-swarm's improved Bat algorithm of population `population`.
+///
+/// # Errors
+/// The swarm parameters or `config` are invalid.
+pub fn ibats_ppg(
+    population: usize,
+    config: SwarmPlannerConfig,
+) -> Result<SwarmPlanner<ImprovedBat>, PpgError> {
+    let params = ImprovedBatParams {
+        population,
+        ..ImprovedBatParams::default()
+    };
+    SwarmPlanner::new("IBats-PPG", params.check()?, config)
+}
+
+/// The result of one swarm run with a fixed L.
+struct Run {
+    fitness: f64,
+    waypoints: Vec<sead_geom::Point2>,
+    evaluations: u64,
+    iterations: usize,
+}
+
+impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn plan(&self, req: &PlanRequest<'_>, rng: &mut SwarmRng) -> Result<PlanOutcome, PpgError> {
+        let t0 = Instant::now();
+        let field = match prepare(req)? {
+            Ok(field) => field,
+            Err(reason) => {
+                let mut stats = empty_stats();
+                stats.elapsed = t0.elapsed();
+                return Ok(PlanOutcome::infeasible(reason, stats));
+            }
+        };
+        let region = self
+            .config
+            .search_box
+            .region(req.start.position, req.goal.position);
+        let counts: Vec<usize> = match self.config.waypoints {
+            WaypointCount::Fixed(l) => vec![l],
+            WaypointCount::Auto { min, max } => (min..=max).collect(),
+        };
+        // Draw the per-L seeds in order, then run in parallel: thread count independent.
+        let seeds: Vec<u64> = counts.iter().map(|_| rng.random::<u64>()).collect();
+        let stop = StopRules {
+            max_iterations: Some(self.config.max_iterations),
+            ..StopRules::default()
+        };
+        let runs: Vec<Result<Run, PpgError>> = counts
+            .par_iter()
+            .zip(seeds.par_iter())
+            .map(|(&l, &seed)| {
+                let problem = WaypointProblem::new(
+                    &field,
+                    req.start,
+                    req.goal,
+                    l,
+                    region,
+                    self.config.penalty_delta,
+                    self.config.objective,
+                    req.turn_radius_m,
+                    self.config.init_attempts,
+                );
+                let mut run_rng = rng_from_seed(seed);
+                let result = sead_swarm::minimize(&problem, &self.method, &stop, &mut run_rng)?;
+                let fitness = problem.terms(&result.best_x).fitness;
+                Ok(Run {
+                    fitness,
+                    waypoints: problem.decode(&result.best_x),
+                    evaluations: result.evaluations,
+                    iterations: result.iterations,
+                })
+            })
+            .collect();
+        let mut best: Option<Run> = None;
+        let mut evaluations = 0u64;
+        let mut iterations = 0usize;
+        for run in runs {
+            let run = run?;
+            evaluations += run.evaluations;
+            iterations += run.iterations;
+            // Strictly lower fitness wins: ties keep the smaller L (earlier in order).
+            if best.as_ref().is_none_or(|b| run.fitness < b.fitness) {
+                best = Some(run);
+            }
+        }
+        let mut stats = empty_stats();
+        stats.evaluations = evaluations;
+        stats.iterations = iterations;
+        let Some(best) = best else {
+            stats.elapsed = t0.elapsed();
+            return Ok(PlanOutcome::infeasible(
+                InfeasibleReason::Disconnected,
+                stats,
+            ));
+        };
+        let mut outcome = PlanOutcome::checked(&field, best.waypoints, stats);
+        if outcome.status.is_exact() && self.config.objective == PathObjective::DubinsChain {
+            let chain = smooth(req, &outcome.waypoints)?;
+            if chain_intersects(&field, &chain) {
+                outcome.status = PlanStatus::Approximate {
+                    exposure_m: chain_exposure_m(&field, &chain),
+                };
+            }
+        }
+        if !outcome.status.is_exact()
+            && !free_space_connected(
+                &field,
+                req.start.position,
+                req.goal.position,
+                region,
+                self.config.proof_cells,
+            )
+        {
+            let stats = outcome.stats.clone();
+            outcome = PlanOutcome::infeasible(InfeasibleReason::Disconnected, stats);
+        }
+        outcome.stats.elapsed = t0.elapsed();
+        Ok(outcome)
+    }
+}

@@ -1,0 +1,10 @@
+//! Integration tests of sead-ppg.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod common;
+mod determinism;
+mod exact;
+mod fitness;
+mod infeasible;
+mod planners;
