@@ -65,7 +65,10 @@ impl Point2 {
     /// The displacement from the origin to this point.
     #[inline]
     pub const fn to_vec(self) -> Vec2 {
-        Vec2 { x: self.x, y: self.y }
+        Vec2 {
+            x: self.x,
+            y: self.y,
+        }
     }
 
     /// Linear interpolation: `self` at `t = 0`, `other` at `t = 1`.

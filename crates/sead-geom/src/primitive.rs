@@ -183,8 +183,18 @@ impl Arc {
     /// The two pieces at arc length `s_m` (clamped).
     pub fn split_at(&self, s_m: f64) -> (Arc, Arc) {
         let a = self.angle_at(s_m);
-        let first = Arc::new(self.center, self.radius_m, self.start_angle_rad, a - self.start_angle_rad);
-        let second = Arc::new(self.center, self.radius_m, a, self.start_angle_rad + self.sweep_rad - a);
+        let first = Arc::new(
+            self.center,
+            self.radius_m,
+            self.start_angle_rad,
+            a - self.start_angle_rad,
+        );
+        let second = Arc::new(
+            self.center,
+            self.radius_m,
+            a,
+            self.start_angle_rad + self.sweep_rad - a,
+        );
         (first, second)
     }
 

@@ -1,9 +1,26 @@
 //! Runtime threat shapes and their exact queries.
 //!
-//! SKELETON: the public API below is the contract other crates code against. Bodies
-//! marked `todo!()` are being implemented (issue 3).
+//! A [`Threat`] is built once from a [`ThreatSpec`] by a checked constructor; its queries
+//! dispatch with one `match` to a small private shape with precomputed data (squared
+//! radius, edge normals, ellipse frame).
+//!
+//! | Shape | points | segments | arcs |
+//! |---|---|---|---|
+//! | circle | closed form | closed form (quadratic) | closed form (two circles) |
+//! | triangle, polygon | edge functions, nearest edge | separating axes, Cyrus-Beck clip | certified subdivision |
+//! | ellipse | implicit function, Eberly distance | quadratic; with a margin, convex 1-D minimum and roots | certified subdivision |
+//!
+//! "Certified subdivision" (see [`crate::ARC_TOLERANCE_M`]): exposure is exact to within
+//! `1e-9` m per boundary crossing, clearance to within `1e-9` m.
 
-use crate::{Aabb, GeomError, Point2, Primitive, ThreatSpec};
+use core::f64::consts::TAU;
+
+use crate::shape::arcs::{self, ArcGeom};
+use crate::shape::circle::Circle;
+use crate::shape::ellipse::Ellipse;
+use crate::shape::fix_sign;
+use crate::shape::polygon::{Polygon, Triangle};
+use crate::{Aabb, Arc, GeomError, Point2, Primitive, Segment, ThreatSpec, Vec2};
 
 /// Which shape a threat has.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -18,84 +35,397 @@ pub enum ThreatKind {
     Polygon,
 }
 
-/// A checked threat region, possibly inflated by a safety margin.
+/// A checked threat region, possibly inflated by a safety margin (paper Sec. 2.3, Table 1).
 ///
 /// The region is the open set of points whose distance to the base shape is less than
 /// `margin_m` (or that lie inside it): for a polygon the rounded Minkowski sum with a disc,
-/// for an ellipse the exact offset curve. A point exactly on the boundary is outside.
+/// for an ellipse the exact offset curve. A point exactly on the boundary is outside, and a
+/// segment or arc that only touches the boundary does not intersect.
+///
+/// Invariants kept by every query: `contains(p) == (clearance_m(p) < 0.0)` and
+/// `intersects(prim) == (primitive_clearance_m(prim) < 0.0)`; clearance is the signed
+/// distance to the region's boundary (for a margin `m`, the base shape's signed distance
+/// minus `m`, exact because every base shape is convex).
+///
+/// ```
+/// use sead_geom::{Point2, Primitive, Segment, Threat, ThreatSpec};
+/// let spec = ThreatSpec::Ellipse {
+///     center_m: [0.0, 0.0],
+///     semi_minor_m: 1000.0,
+///     axis_ratio: 2.0,
+///     azimuth_rad: 0.0,
+/// };
+/// let threat = Threat::from_spec(&spec)?;
+/// assert!(threat.contains(Point2::new(1900.0, 0.0)));
+/// let seg: Primitive = Segment::new(Point2::new(-3000.0, 0.0), Point2::new(3000.0, 0.0)).into();
+/// assert!((threat.exposure_m(&seg) - 4000.0).abs() < 1e-9);
+/// assert!((threat.primitive_clearance_m(&seg) + 1000.0).abs() < 1e-6);
+/// # Ok::<(), sead_geom::GeomError>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Threat {
-    // implementation-defined
-    _private: (),
+    spec: ThreatSpec,
+    margin_m: f64,
+    shape: Shape,
+    aabb: Aabb,
+}
+
+/// The runtime shapes (margin folded in).
+#[derive(Clone, Debug, PartialEq)]
+enum Shape {
+    Circle(Circle),
+    Triangle(Triangle),
+    Ellipse(Ellipse),
+    Polygon(Polygon),
+}
+
+fn finite(what: &'static str, value: f64) -> Result<f64, GeomError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(GeomError::NotFinite { what, value })
+    }
+}
+
+fn positive(what: &'static str, value_m: f64) -> Result<f64, GeomError> {
+    finite(what, value_m)?;
+    if value_m > 0.0 {
+        Ok(value_m)
+    } else {
+        Err(GeomError::NotPositive { what, value_m })
+    }
+}
+
+fn point(what: &'static str, p: [f64; 2]) -> Result<Point2, GeomError> {
+    finite(what, p[0])?;
+    finite(what, p[1])?;
+    Ok(Point2::new(p[0], p[1]))
+}
+
+fn check_margin(margin_m: f64) -> Result<f64, GeomError> {
+    finite("margin_m", margin_m)?;
+    if margin_m < 0.0 {
+        Err(GeomError::NegativeMargin { margin_m })
+    } else {
+        // Normalise -0.0.
+        Ok(margin_m + 0.0)
+    }
+}
+
+/// Checks a polygon and returns its vertices counter-clockwise.
+///
+/// Strictly convex: every turn has the same strict sign (no repeated or collinear
+/// vertices) and the turns add up to one full turn (not a star).
+fn convex_ccw(vertices_m: &[[f64; 2]]) -> Result<Vec<Point2>, GeomError> {
+    let count = vertices_m.len();
+    if count < 3 {
+        return Err(GeomError::TooFewVertices { count });
+    }
+    let verts = vertices_m
+        .iter()
+        .map(|v| point("polygon vertex", *v))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut sign = 0.0;
+    let mut turning = 0.0;
+    let mut area2 = 0.0;
+    for i in 0..count {
+        let a = verts[i];
+        let b = verts[(i + 1) % count];
+        let c = verts[(i + 2) % count];
+        let e1 = b - a;
+        let e2 = c - b;
+        let cross = e1.cross(e2);
+        let s = if cross > 0.0 {
+            1.0
+        } else if cross < 0.0 {
+            -1.0
+        } else {
+            0.0
+        };
+        if s == 0.0 || (sign != 0.0 && s != sign) {
+            return Err(GeomError::NotConvex {
+                vertex_index: (i + 1) % count,
+            });
+        }
+        sign = s;
+        turning += cross.atan2(e1.dot(e2));
+        area2 += a.to_vec().cross(b.to_vec());
+    }
+    if (turning.abs() - TAU).abs() > 1e-6 {
+        return Err(GeomError::NotConvex { vertex_index: 0 });
+    }
+    if area2 == 0.0 || !area2.is_finite() {
+        return Err(GeomError::Degenerate);
+    }
+    let mut verts = verts;
+    if sign < 0.0 {
+        verts.reverse();
+    }
+    Ok(verts)
+}
+
+/// The vertices of an equilateral triangle, counter-clockwise, the first at `azimuth_rad`.
+fn triangle_vertices(center: Point2, side_m: f64, azimuth_rad: f64) -> [Point2; 3] {
+    let circumradius = side_m / 3f64.sqrt();
+    core::array::from_fn(|k| {
+        center + Vec2::from_angle(azimuth_rad + k as f64 * TAU / 3.0) * circumradius
+    })
 }
 
 impl Threat {
     /// Checks `spec` and builds the runtime shape (margin zero).
     ///
     /// # Errors
-    /// Non-finite numbers, non-positive sizes, `axis_ratio <= 1`, fewer than three polygon
-    /// vertices, a non-convex or degenerate polygon.
+    /// [`GeomError::NotFinite`] for a NaN or infinite number, [`GeomError::NotPositive`] for
+    /// a size that is not > 0, [`GeomError::AxisRatioNotAboveOne`] for `axis_ratio <= 1`,
+    /// [`GeomError::TooFewVertices`], [`GeomError::NotConvex`] (also self-intersecting,
+    /// repeated or collinear vertices) and [`GeomError::Degenerate`] for polygons.
     pub fn from_spec(spec: &ThreatSpec) -> Result<Self, GeomError> {
-        let _ = spec;
-        todo!()
+        Self::build(spec.clone(), 0.0)
+    }
+
+    /// Checks `spec` and builds the runtime shape inflated by `margin_m` metres.
+    ///
+    /// # Errors
+    /// As [`Threat::from_spec`], plus [`GeomError::NegativeMargin`] or
+    /// [`GeomError::NotFinite`] for the margin.
+    pub fn from_spec_with_margin(spec: &ThreatSpec, margin_m: f64) -> Result<Self, GeomError> {
+        Self::build(spec.clone(), check_margin(margin_m)?)
+    }
+
+    fn build(spec: ThreatSpec, margin_m: f64) -> Result<Self, GeomError> {
+        let margin_m = check_margin(margin_m)?;
+        let (shape, aabb) = match &spec {
+            ThreatSpec::Circle { center_m, radius_m } => {
+                let c = point("center_m", *center_m)?;
+                let r = positive("radius_m", *radius_m)? + margin_m;
+                finite("radius_m + margin_m", r)?;
+                (
+                    Shape::Circle(Circle::new(c, r)),
+                    Aabb::from_center_half_extents(c, r, r),
+                )
+            }
+            ThreatSpec::Triangle {
+                center_m,
+                side_m,
+                azimuth_rad,
+            } => {
+                let c = point("center_m", *center_m)?;
+                let side = positive("side_m", *side_m)?;
+                let az = finite("azimuth_rad", *azimuth_rad)?;
+                let verts = triangle_vertices(c, side, az);
+                let tri = Triangle::new(verts, margin_m);
+                let aabb = bounds_of(tri.vertices()).inflated(margin_m);
+                (Shape::Triangle(tri), aabb)
+            }
+            ThreatSpec::Ellipse {
+                center_m,
+                semi_minor_m,
+                axis_ratio,
+                azimuth_rad,
+            } => {
+                let c = point("center_m", *center_m)?;
+                let b = positive("semi_minor_m", *semi_minor_m)?;
+                let sigma = finite("axis_ratio", *axis_ratio)?;
+                if sigma <= 1.0 {
+                    return Err(GeomError::AxisRatioNotAboveOne { sigma });
+                }
+                let a = finite("semi-major axis (axis_ratio * semi_minor_m)", sigma * b)?;
+                let az = finite("azimuth_rad", *azimuth_rad)?;
+                let e = Ellipse::new(c, az, a, b, margin_m);
+                let (hx, hy) = e.half_extents();
+                (Shape::Ellipse(e), Aabb::from_center_half_extents(c, hx, hy))
+            }
+            ThreatSpec::Polygon { vertices_m } => {
+                let verts = convex_ccw(vertices_m)?;
+                let aabb = bounds_of(&verts).inflated(margin_m);
+                (Shape::Polygon(Polygon::new(verts, margin_m)), aabb)
+            }
+        };
+        Ok(Self {
+            spec,
+            margin_m,
+            shape,
+            aabb,
+        })
     }
 
     /// This threat inflated by `margin_m` metres (replacing any earlier margin).
     ///
     /// # Errors
-    /// A negative or non-finite margin.
+    /// [`GeomError::NegativeMargin`] or [`GeomError::NotFinite`].
     pub fn with_margin(&self, margin_m: f64) -> Result<Self, GeomError> {
-        let _ = margin_m;
-        todo!()
+        Self::build(self.spec.clone(), check_margin(margin_m)?)
     }
 
     /// The safety margin, metres.
     pub fn margin_m(&self) -> f64 {
-        todo!()
+        self.margin_m
     }
 
     /// The spec this threat was built from.
     pub fn spec(&self) -> &ThreatSpec {
-        todo!()
+        &self.spec
     }
 
     /// The shape kind.
     pub fn kind(&self) -> ThreatKind {
-        todo!()
+        match self.shape {
+            Shape::Circle(_) => ThreatKind::Circle,
+            Shape::Triangle(_) => ThreatKind::Triangle,
+            Shape::Ellipse(_) => ThreatKind::Ellipse,
+            Shape::Polygon(_) => ThreatKind::Polygon,
+        }
     }
 
-    /// Bounding box of the inflated region.
+    /// Bounding box of the inflated region (exact for circles, ellipses and polygons).
     pub fn aabb(&self) -> Aabb {
-        todo!()
+        self.aabb
     }
 
-    /// Signed clearance of `p`: distance to the region's boundary, negative inside.
+    /// The vertices of a triangle or polygon threat (base shape, counter-clockwise),
+    /// `None` for circles and ellipses.
+    pub fn vertices(&self) -> Option<&[Point2]> {
+        match &self.shape {
+            Shape::Triangle(t) => Some(t.vertices()),
+            Shape::Polygon(p) => Some(p.vertices()),
+            Shape::Circle(_) | Shape::Ellipse(_) => None,
+        }
+    }
+
+    /// Signed clearance of `p`: distance to the region's boundary, metres, negative inside
+    /// (zero or positive on the boundary and outside).
+    #[inline]
     pub fn clearance_m(&self, p: Point2) -> f64 {
-        let _ = p;
-        todo!()
+        match &self.shape {
+            Shape::Circle(c) => c.clearance(p),
+            Shape::Triangle(t) => t.view().clearance(p),
+            Shape::Ellipse(e) => e.clearance(p),
+            Shape::Polygon(g) => g.view().clearance(p),
+        }
     }
 
-    /// `p` lies inside the region (ATPP, paper Sec. 4.1).
+    /// `p` lies inside the open region (ATPP, paper Sec. 4.1, with exact predicates).
+    #[inline]
     pub fn contains(&self, p: Point2) -> bool {
-        let _ = p;
-        todo!()
+        match &self.shape {
+            Shape::Circle(c) => c.contains(p),
+            Shape::Triangle(t) => t.view().contains(p),
+            Shape::Ellipse(e) => e.contains(p),
+            Shape::Polygon(g) => g.view().contains(p),
+        }
     }
 
-    /// `prim` enters the region (ATPS, paper Sec. 4.2, for segments; also arcs).
+    /// `prim` has a point inside the open region (ATPS, paper Sec. 4.2, for segments; also
+    /// arcs). A zero-length primitive intersects when its point is inside.
+    #[inline]
     pub fn intersects(&self, prim: &Primitive) -> bool {
-        let _ = prim;
-        todo!()
+        match prim {
+            Primitive::Segment(s) => self.segment_intersects(s),
+            Primitive::Arc(a) => self.arc_intersects(a),
+        }
     }
 
-    /// Length of `prim` inside the region, metres.
+    /// Length of `prim` inside the region, metres (0 for a zero-length primitive).
+    #[inline]
     pub fn exposure_m(&self, prim: &Primitive) -> f64 {
-        let _ = prim;
-        todo!()
+        match prim {
+            Primitive::Segment(s) => self.segment_exposure_m(s),
+            Primitive::Arc(a) => self.arc_exposure_m(a),
+        }
     }
 
-    /// Minimum signed clearance along `prim`, metres (negative when it enters).
+    /// Minimum signed clearance along `prim`, metres (negative when it enters: minus the
+    /// depth of its deepest point).
+    #[inline]
     pub fn primitive_clearance_m(&self, prim: &Primitive) -> f64 {
-        let _ = prim;
-        todo!()
+        match prim {
+            Primitive::Segment(s) => self.segment_clearance_m(s),
+            Primitive::Arc(a) => self.arc_clearance_m(a),
+        }
     }
+
+    /// The closed segment has a point inside the open region.
+    #[inline]
+    pub fn segment_intersects(&self, seg: &Segment) -> bool {
+        match &self.shape {
+            Shape::Circle(c) => c.segment_intersects(seg),
+            Shape::Triangle(t) => t.view().segment_intersects(seg),
+            Shape::Ellipse(e) => e.segment_intersects(seg),
+            Shape::Polygon(g) => g.view().segment_intersects(seg),
+        }
+    }
+
+    /// Length of the segment inside the region, metres.
+    pub fn segment_exposure_m(&self, seg: &Segment) -> f64 {
+        match &self.shape {
+            Shape::Circle(c) => c.segment_exposure(seg),
+            Shape::Triangle(t) => t.view().segment_exposure(seg),
+            Shape::Ellipse(e) => e.segment_exposure(seg),
+            Shape::Polygon(g) => g.view().segment_exposure(seg),
+        }
+    }
+
+    /// Minimum signed clearance along the segment, metres.
+    pub fn segment_clearance_m(&self, seg: &Segment) -> f64 {
+        match &self.shape {
+            Shape::Circle(c) => c.segment_clearance(seg),
+            Shape::Triangle(t) => t.view().segment_clearance(seg),
+            Shape::Ellipse(e) => e.segment_clearance(seg),
+            Shape::Polygon(g) => g.view().segment_clearance(seg),
+        }
+    }
+
+    /// The arc has a point inside the open region.
+    pub fn arc_intersects(&self, arc: &Arc) -> bool {
+        if let Shape::Circle(c) = &self.shape {
+            return c.arc_intersects(arc);
+        }
+        if !arc.aabb().intersects(&self.aabb) {
+            return false;
+        }
+        let g = ArcGeom::new(arc);
+        match &self.shape {
+            Shape::Circle(c) => c.arc_intersects(arc),
+            Shape::Triangle(t) => arcs::intersects(&t.view(), &g),
+            Shape::Ellipse(e) => arcs::intersects(e, &g),
+            Shape::Polygon(p) => arcs::intersects(&p.view(), &g),
+        }
+    }
+
+    /// Length of the arc inside the region, metres.
+    pub fn arc_exposure_m(&self, arc: &Arc) -> f64 {
+        if let Shape::Circle(c) = &self.shape {
+            return c.arc_exposure(arc);
+        }
+        if !arc.aabb().intersects(&self.aabb) {
+            return 0.0;
+        }
+        let g = ArcGeom::new(arc);
+        match &self.shape {
+            Shape::Circle(c) => c.arc_exposure(arc),
+            Shape::Triangle(t) => arcs::exposure(&t.view(), &g),
+            Shape::Ellipse(e) => arcs::exposure(e, &g),
+            Shape::Polygon(p) => arcs::exposure(&p.view(), &g),
+        }
+    }
+
+    /// Minimum signed clearance along the arc, metres.
+    pub fn arc_clearance_m(&self, arc: &Arc) -> f64 {
+        let g = ArcGeom::new(arc);
+        let raw = match &self.shape {
+            Shape::Circle(c) => return c.arc_clearance(arc),
+            Shape::Triangle(t) => arcs::min_clearance(&t.view(), &g),
+            Shape::Ellipse(e) => arcs::min_clearance(e, &g),
+            Shape::Polygon(p) => arcs::min_clearance(&p.view(), &g),
+        };
+        fix_sign(raw, self.arc_intersects(arc))
+    }
+}
+
+fn bounds_of(points: &[Point2]) -> Aabb {
+    let first = points.first().copied().unwrap_or_default();
+    points
+        .iter()
+        .fold(Aabb::from_points(first, first), |bb, p| bb.including(*p))
 }

@@ -1,0 +1,172 @@
+//! Certified subdivision of circular arcs against a shape's signed clearance.
+//!
+//! A shape supplies, for a point at arc length `s` and a half-width `w`, the signed
+//! clearance `f(s)` (negative inside, sign agreeing with `contains`) and a lower and an
+//! upper bound of `f` valid on all of `[s - w, s + w]`. The bounds are first order (the
+//! clearance is 1-Lipschitz in arc length) and, where the shape's clearance is smooth,
+//! second order (`|f''| <= curvature bound`), which keeps the work per level constant
+//! near tangencies. An interval whose bounds have one sign is decided; the others are
+//! split until they are [`ARC_TOL_M`] long, and such a leaf is classified by the sign at
+//! its midpoint. Exposure is thus exact to within `ARC_TOL_M` per boundary crossing, and an
+//! arc that enters a region by less than about `ARC_TOL_M` may be reported as not entering.
+
+use crate::{Arc, Point2, Vec2};
+
+/// Length of the sub-arcs below which subdivision stops, metres.
+pub(crate) const ARC_TOL_M: f64 = 1e-9;
+
+/// Recursion depth cap (2^-64 of any arc is far below `ARC_TOL_M` for every real length).
+const MAX_DEPTH: u32 = 64;
+
+/// An arc parametrised by arc length.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ArcGeom {
+    pub center: Point2,
+    pub radius_m: f64,
+    pub start_rad: f64,
+    pub sweep_rad: f64,
+    pub length_m: f64,
+    /// +1 counter-clockwise, -1 clockwise.
+    pub turn: f64,
+}
+
+impl ArcGeom {
+    #[inline]
+    pub(crate) fn new(arc: &Arc) -> Self {
+        Self {
+            center: arc.center,
+            radius_m: arc.radius_m,
+            start_rad: arc.start_angle_rad,
+            sweep_rad: arc.sweep_rad,
+            length_m: arc.length_m(),
+            turn: if arc.sweep_rad >= 0.0 { 1.0 } else { -1.0 },
+        }
+    }
+
+    /// Point and unit tangent (direction of travel) at arc length `s`.
+    #[inline]
+    pub(crate) fn point_tangent(&self, s: f64) -> (Point2, Vec2) {
+        let frac = if self.length_m > 0.0 {
+            s / self.length_m
+        } else {
+            0.0
+        };
+        let u = Vec2::from_angle(self.start_rad + self.sweep_rad * frac);
+        (self.center + u * self.radius_m, u.perp() * self.turn)
+    }
+
+    /// Curvature of the arc, 1/m.
+    #[inline]
+    pub(crate) fn curvature(&self) -> f64 {
+        1.0 / self.radius_m
+    }
+}
+
+/// Value of a shape's clearance at a point and bounds over a neighbourhood.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ArcSample {
+    /// Signed clearance at the sample point, metres (sign agrees with `contains`).
+    pub value: f64,
+    /// Lower bound over the interval.
+    pub lower: f64,
+    /// Upper bound over the interval.
+    pub upper: f64,
+}
+
+impl ArcSample {
+    /// First-order bounds only (1-Lipschitz clearance).
+    #[inline]
+    pub(crate) fn lipschitz(value: f64, w: f64) -> Self {
+        Self {
+            value,
+            lower: value - w,
+            upper: value + w,
+        }
+    }
+
+    /// Tightens the bounds with a second-order Taylor bound: `slope` is the derivative at
+    /// the sample, `m2` a bound of `|f''|` valid on the whole interval.
+    #[inline]
+    pub(crate) fn with_second_order(mut self, slope: f64, m2: f64, w: f64) -> Self {
+        let spread = slope.abs() * w + 0.5 * m2 * w * w;
+        self.lower = self.lower.max(self.value - spread);
+        self.upper = self.upper.min(self.value + spread);
+        self
+    }
+}
+
+/// A shape's clearance along an arc.
+pub(crate) trait ArcClearance {
+    /// Signed clearance at arc length `s` with bounds valid on `[s - w, s + w]`.
+    fn sample(&self, arc: &ArcGeom, s: f64, w: f64) -> ArcSample;
+}
+
+/// Length of `arc` inside the shape, metres.
+pub(crate) fn exposure(shape: &impl ArcClearance, arc: &ArcGeom) -> f64 {
+    if !(arc.length_m > 0.0) {
+        return 0.0;
+    }
+    exposure_rec(shape, arc, 0.0, arc.length_m, 0)
+}
+
+fn exposure_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32) -> f64 {
+    let w = 0.5 * (s1 - s0);
+    let mid = s0 + w;
+    let smp = shape.sample(arc, mid, w);
+    if smp.lower >= 0.0 {
+        return 0.0;
+    }
+    if smp.upper < 0.0 {
+        return s1 - s0;
+    }
+    if 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+        return if smp.value < 0.0 { s1 - s0 } else { 0.0 };
+    }
+    exposure_rec(shape, arc, s0, mid, depth + 1) + exposure_rec(shape, arc, mid, s1, depth + 1)
+}
+
+/// Some point of `arc` lies inside the shape.
+pub(crate) fn intersects(shape: &impl ArcClearance, arc: &ArcGeom) -> bool {
+    if !(arc.length_m > 0.0) {
+        return shape.sample(arc, 0.0, 0.0).value < 0.0;
+    }
+    intersects_rec(shape, arc, 0.0, arc.length_m, 0)
+}
+
+fn intersects_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32) -> bool {
+    let w = 0.5 * (s1 - s0);
+    let mid = s0 + w;
+    let smp = shape.sample(arc, mid, w);
+    if smp.value < 0.0 || smp.upper < 0.0 {
+        return true;
+    }
+    if smp.lower >= 0.0 || 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+        return false;
+    }
+    intersects_rec(shape, arc, s0, mid, depth + 1) || intersects_rec(shape, arc, mid, s1, depth + 1)
+}
+
+/// Minimum of the signed clearance along `arc`, to within [`ARC_TOL_M`] (branch and bound).
+pub(crate) fn min_clearance(shape: &impl ArcClearance, arc: &ArcGeom) -> f64 {
+    let mut best = shape.sample(arc, 0.0, 0.0).value;
+    if !(arc.length_m > 0.0) {
+        return best;
+    }
+    best = best.min(shape.sample(arc, arc.length_m, 0.0).value);
+    min_rec(shape, arc, 0.0, arc.length_m, 0, &mut best);
+    best
+}
+
+fn min_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32, best: &mut f64) {
+    let w = 0.5 * (s1 - s0);
+    let mid = s0 + w;
+    let smp = shape.sample(arc, mid, w);
+    if smp.value < *best {
+        *best = smp.value;
+    }
+    if smp.lower >= *best - ARC_TOL_M || 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+        return;
+    }
+    min_rec(shape, arc, s0, mid, depth + 1, best);
+    min_rec(shape, arc, mid, s1, depth + 1, best);
+}

@@ -1,0 +1,384 @@
+//! Rotated ellipses, optionally inflated by a margin: the region is the exact offset
+//! `{p : distance(p, ellipse) < margin}` (its boundary is the parallel curve, not an
+//! ellipse).
+//!
+//! Points: the implicit function `(x/a)^2 + (y/b)^2 < 1` in the ellipse frame decides the
+//! base ellipse; distances are Eberly's exact point-ellipse distance ("Distance from a Point
+//! to an Ellipse, an Ellipsoid, or a Hyperellipsoid", 2013), whose one-dimensional root is
+//! found by a bracketed Newton iteration (monotone from the left bracket end, bisection
+//! fallback). Segments, margin zero: the quadratic of the line in the frame where the
+//! ellipse is the unit circle. Segments with a margin: the distance to a convex set is
+//! convex along a segment, so its minimum is found in closed form (the support point of
+//! the ellipse in the line's normal direction, or an end point) and the chord of the
+//! offset region by two bracketed roots on either side of it. Arcs: certified
+//! subdivision ([`super::arcs`]) with the curvature bound `2 b / a^2 + 1 / R`.
+
+use super::arcs::{ArcClearance, ArcGeom, ArcSample};
+use super::{
+    bracketed_root, clipped_unit_length, convex_min, fix_sign, line_disc_chord, segment_hits_disc,
+};
+use crate::{Point2, Segment, Vec2};
+
+/// An ellipse in its own frame: `axis` is the major-axis direction.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Ellipse {
+    center: Point2,
+    axis: Vec2,
+    /// Semi-major axis, metres.
+    a: f64,
+    /// Semi-minor axis, metres.
+    b: f64,
+    margin_m: f64,
+    inv_a: f64,
+    inv_b: f64,
+    /// `(a / b)^2`.
+    r0: f64,
+    /// `r0 - 1 = (a - b)(a + b) / b^2`, without cancellation.
+    r0m1: f64,
+    /// Smallest radius of curvature, `b^2 / a`.
+    rho_min: f64,
+    /// The inflated region lies inside the ellipse scaled by `k = 1 + margin / b`;
+    /// implicit value `k^2` (with a relative safety of 1e-9).
+    outer_q: f64,
+    outer_inv_a: f64,
+    outer_inv_b: f64,
+}
+
+/// A point classified against the (inflated) ellipse, in the ellipse frame.
+#[derive(Clone, Copy, Debug)]
+struct Classified {
+    /// Signed distance to the base ellipse.
+    sd: f64,
+    /// Nearest point of the base ellipse (ellipse frame).
+    near: Vec2,
+    /// Inside the inflated region.
+    inside: bool,
+}
+
+impl Ellipse {
+    /// `a > b > 0`, `margin_m >= 0` (checked by the caller).
+    pub(crate) fn new(center: Point2, azimuth_rad: f64, a: f64, b: f64, margin_m: f64) -> Self {
+        let k = 1.0 + margin_m / b;
+        Self {
+            center,
+            axis: Vec2::from_angle(azimuth_rad),
+            a,
+            b,
+            margin_m,
+            inv_a: 1.0 / a,
+            inv_b: 1.0 / b,
+            r0: (a / b) * (a / b),
+            r0m1: (a - b) * (a + b) / (b * b),
+            rho_min: b * b / a,
+            outer_q: k * k * (1.0 + 1e-9),
+            outer_inv_a: 1.0 / (k * a),
+            outer_inv_b: 1.0 / (k * b),
+        }
+    }
+
+    /// Half extents of the axis-aligned bounding box of the inflated region.
+    pub(crate) fn half_extents(&self) -> (f64, f64) {
+        let (c, s) = (self.axis.x, self.axis.y);
+        let hx = ((self.a * c).powi(2) + (self.b * s).powi(2)).sqrt();
+        let hy = ((self.a * s).powi(2) + (self.b * c).powi(2)).sqrt();
+        (hx + self.margin_m, hy + self.margin_m)
+    }
+
+    #[inline(always)]
+    fn local(&self, p: Point2) -> Vec2 {
+        let v = p - self.center;
+        Vec2::new(v.dot(self.axis), self.axis.cross(v))
+    }
+
+    #[inline(always)]
+    fn local_dir(&self, d: Vec2) -> Vec2 {
+        Vec2::new(d.dot(self.axis), self.axis.cross(d))
+    }
+
+    #[inline(always)]
+    fn implicit(&self, v: Vec2) -> f64 {
+        let x = v.x * self.inv_a;
+        let y = v.y * self.inv_b;
+        x * x + y * y
+    }
+
+    #[inline(always)]
+    fn scaled(&self, v: Vec2) -> Point2 {
+        Point2::new(v.x * self.inv_a, v.y * self.inv_b)
+    }
+
+    /// Eberly's exact distance from `v` (ellipse frame) to the ellipse curve, and the
+    /// nearest point.
+    fn closest(&self, v: Vec2) -> (f64, Vec2) {
+        let (a, b) = (self.a, self.b);
+        let (y0, y1) = (v.x.abs(), v.y.abs());
+        let (x0, x1) = if y1 > 0.0 {
+            if y0 > 0.0 {
+                let z0 = y0 / a;
+                let z1 = y1 / b;
+                let g = z0 * z0 + z1 * z1 - 1.0;
+                if g != 0.0 {
+                    let u = eberly_root(self.r0m1, self.r0 * z0, z1, g);
+                    (self.r0 * y0 / (u + self.r0m1), y1 / u)
+                } else {
+                    (y0, y1)
+                }
+            } else {
+                (0.0, b)
+            }
+        } else {
+            let numer0 = a * y0;
+            let denom0 = a * a - b * b;
+            if numer0 < denom0 {
+                let xde0 = numer0 / denom0;
+                (a * xde0, b * (1.0 - xde0 * xde0).max(0.0).sqrt())
+            } else {
+                (a, 0.0)
+            }
+        };
+        let dist = (x0 - y0).hypot(x1 - y1);
+        (dist, Vec2::new(x0.copysign(v.x), x1.copysign(v.y)))
+    }
+
+    #[inline]
+    fn classify(&self, v: Vec2) -> Classified {
+        let q = self.implicit(v);
+        let (dist, near) = self.closest(v);
+        let m = self.margin_m;
+        if q < 1.0 {
+            Classified {
+                sd: -dist,
+                near,
+                inside: true,
+            }
+        } else {
+            Classified {
+                sd: dist,
+                near,
+                inside: m > 0.0 && q < self.outer_q && dist < m,
+            }
+        }
+    }
+
+    /// Signed distance to the base ellipse (ellipse frame).
+    #[inline]
+    fn signed_distance(&self, v: Vec2) -> f64 {
+        let (dist, _) = self.closest(v);
+        if self.implicit(v) < 1.0 { -dist } else { dist }
+    }
+
+    #[inline]
+    pub(crate) fn contains(&self, p: Point2) -> bool {
+        let v = self.local(p);
+        let q = self.implicit(v);
+        if q < 1.0 {
+            return true;
+        }
+        let m = self.margin_m;
+        m > 0.0 && q < self.outer_q && self.closest(v).0 < m
+    }
+
+    #[inline]
+    pub(crate) fn clearance(&self, p: Point2) -> f64 {
+        let c = self.classify(self.local(p));
+        fix_sign(c.sd - self.margin_m, c.inside)
+    }
+
+    #[inline]
+    pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
+        let s = self.local(seg.start);
+        let e = self.local(seg.end);
+        if segment_hits_disc(self.scaled(s), self.scaled(e), Point2::ORIGIN, 1.0) {
+            return true;
+        }
+        let m = self.margin_m;
+        if m == 0.0 {
+            return false;
+        }
+        let so = Point2::new(s.x * self.outer_inv_a, s.y * self.outer_inv_b);
+        let eo = Point2::new(e.x * self.outer_inv_a, e.y * self.outer_inv_b);
+        segment_hits_disc(so, eo, Point2::ORIGIN, 1.0) && self.segment_distance_outside(s, e) < m
+    }
+
+    /// Distance to the base ellipse of a segment (ellipse frame) that does not enter it.
+    fn segment_distance_outside(&self, s: Vec2, e: Vec2) -> f64 {
+        let d = e - s;
+        let dd = d.length_squared();
+        if !(dd > 0.0) {
+            return self.closest(s).0;
+        }
+        let sd = self.scaled(s);
+        let dsc = Vec2::new(d.x * self.inv_a, d.y * self.inv_b);
+        if let Some((_, t2)) = line_disc_chord(sd, dsc, Point2::ORIGIN, 1.0) {
+            // The line crosses the ellipse outside the segment: the nearer end is nearest.
+            let t = if t2 <= 0.0 { 0.0 } else { 1.0 };
+            return self.closest(s + d * t).0;
+        }
+        // The line misses: the nearest point of the line is the foot of the ellipse's
+        // support point in the line's normal direction.
+        let len = dd.sqrt();
+        let mut n = d.perp() / len;
+        let mut delta = n.dot(s);
+        if delta < 0.0 {
+            n = -n;
+            delta = -delta;
+        }
+        let (a2, b2) = (self.a * self.a, self.b * self.b);
+        let h = (a2 * n.x * n.x + b2 * n.y * n.y).sqrt();
+        let support = Vec2::new(a2 * n.x / h, b2 * n.y / h);
+        let t_star = (support - s).dot(d) / dd;
+        if (0.0..=1.0).contains(&t_star) {
+            (delta - h).max(0.0)
+        } else {
+            self.closest(s + d * t_star.clamp(0.0, 1.0)).0
+        }
+    }
+
+    pub(crate) fn segment_exposure(&self, seg: &Segment) -> f64 {
+        let s = self.local(seg.start);
+        let d = self.local_dir(seg.delta());
+        let len = seg.length_m();
+        let sc = self.scaled(s);
+        let dsc = Vec2::new(d.x * self.inv_a, d.y * self.inv_b);
+        let chord = line_disc_chord(sc, dsc, Point2::ORIGIN, 1.0);
+        let m = self.margin_m;
+        if m == 0.0 {
+            return chord.map_or(0.0, |(lo, hi)| clipped_unit_length(lo, hi) * len);
+        }
+        if !(len > 0.0) {
+            return 0.0;
+        }
+        // g(t) = signed distance - margin is convex in t; find where it is < 0.
+        let g = |t: f64| self.signed_distance(s + d * t) - m;
+        let t_min = match chord {
+            Some((lo, hi)) => 0.5 * (lo + hi),
+            None => {
+                let dd = d.length_squared();
+                let mut n = d.perp() / dd.sqrt();
+                if n.dot(s) < 0.0 {
+                    n = -n;
+                }
+                let (a2, b2) = (self.a * self.a, self.b * self.b);
+                let h = (a2 * n.x * n.x + b2 * n.y * n.y).sqrt();
+                let support = Vec2::new(a2 * n.x / h, b2 * n.y / h);
+                (support - s).dot(d) / dd
+            }
+        };
+        let tc = t_min.clamp(0.0, 1.0);
+        let gc = g(tc);
+        if !(gc < 0.0) {
+            return 0.0;
+        }
+        let lo = if tc == 0.0 {
+            0.0
+        } else {
+            let g0 = g(0.0);
+            if g0 < 0.0 {
+                0.0
+            } else {
+                bracketed_root(g, 0.0, tc, g0, gc)
+            }
+        };
+        let hi = if tc == 1.0 {
+            1.0
+        } else {
+            let g1 = g(1.0);
+            if g1 < 0.0 {
+                1.0
+            } else {
+                bracketed_root(g, tc, 1.0, gc, g1)
+            }
+        };
+        (hi - lo).max(0.0) * len
+    }
+
+    pub(crate) fn segment_clearance(&self, seg: &Segment) -> f64 {
+        let s = self.local(seg.start);
+        let e = self.local(seg.end);
+        let d = e - s;
+        let sc = self.scaled(s);
+        let dsc = Vec2::new(d.x * self.inv_a, d.y * self.inv_b);
+        let raw = if segment_hits_disc(sc, self.scaled(e), Point2::ORIGIN, 1.0) {
+            match line_disc_chord(sc, dsc, Point2::ORIGIN, 1.0) {
+                Some((lo, hi)) => {
+                    convex_min(
+                        |t| self.signed_distance(s + d * t),
+                        lo.max(0.0),
+                        hi.min(1.0),
+                    )
+                    .1
+                }
+                None => self.signed_distance(s),
+            }
+        } else {
+            self.segment_distance_outside(s, e)
+        };
+        fix_sign(raw - self.margin_m, self.segment_intersects(seg))
+    }
+}
+
+/// Root `u = s + 1` of Eberly's `G(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1`.
+///
+/// Solving for `u` instead of `s` avoids the cancellation `s + 1` near `s = -1` (points
+/// near the major axis, inside or beyond the vertices). In `u`,
+/// `G(u) = (n0 / (u + r0 - 1))^2 + (z1 / u)^2 - 1` is convex and decreasing on `u > 0`, so
+/// Newton from a point left of the root increases monotonically to it. The bracket is
+/// Eberly's, tightened by `ratio0 <= 1`: `[max(z1, n0 - (r0 - 1)), g < 0 ? 1 : |(n0, z1)|]`;
+/// a step that leaves it is replaced by bisection.
+fn eberly_root(r0m1: f64, n0: f64, z1: f64, g: f64) -> f64 {
+    let mut lo = z1.max(n0 - r0m1);
+    let mut hi = if g < 0.0 { 1.0 } else { n0.hypot(z1) };
+    if !(lo < hi) {
+        return lo.min(hi);
+    }
+    let mut u = lo;
+    for _ in 0..256 {
+        let d0 = u + r0m1;
+        let ratio0 = n0 / d0;
+        let ratio1 = z1 / u;
+        let gv = ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
+        if gv > 0.0 {
+            lo = u;
+        } else if gv < 0.0 {
+            hi = u;
+        } else {
+            return u;
+        }
+        let dg = -2.0 * (ratio0 * ratio0 / d0 + ratio1 * ratio1 / u);
+        let mut next = u - gv / dg;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+            if !(next > lo && next < hi) {
+                return u;
+            }
+        }
+        if (next - u).abs() <= 2.0 * f64::EPSILON * next {
+            return next;
+        }
+        u = next;
+    }
+    u
+}
+
+impl ArcClearance for Ellipse {
+    fn sample(&self, arc: &ArcGeom, s: f64, w: f64) -> ArcSample {
+        let (p, tan) = arc.point_tangent(s);
+        let v = self.local(p);
+        let c = self.classify(v);
+        let f = fix_sign(c.sd - self.margin_m, c.inside);
+        let mut smp = ArcSample::lipschitz(f, w);
+        if c.sd - w > -0.5 * self.rho_min && w > 0.0 {
+            // The interval lies where the signed distance is smooth, with |Hessian| <= 2 /
+            // rho_min; its gradient is the ellipse normal at the nearest point.
+            let normal = Vec2::new(
+                c.near.x * self.inv_a * self.inv_a,
+                c.near.y * self.inv_b * self.inv_b,
+            );
+            if let Some(normal) = normal.normalized() {
+                let slope = normal.dot(self.local_dir(tan));
+                smp = smp.with_second_order(slope, 2.0 / self.rho_min + arc.curvature(), w);
+            }
+        }
+        smp
+    }
+}

@@ -1,0 +1,374 @@
+//! Convex polygons (and equilateral triangles), optionally inflated by a margin into the
+//! rounded Minkowski sum with a disc.
+//!
+//! Points: the largest edge function `h = max_i (n_i . p - d_i)` decides inside (`h < 0`,
+//! where `-h` is the exact depth); outside, the distance is the nearest edge. Segments: a
+//! separating-axis test on the edge normals and the segment normal (margin zero), the
+//! Cyrus-Beck clip for the chord, and for a margin the hull of the chords of the polygon,
+//! its vertex discs and its edge rectangles (their union is the rounded polygon). Arcs:
+//! certified subdivision ([`super::arcs`]).
+
+use super::arcs::{ArcClearance, ArcGeom, ArcSample};
+use super::{
+    clipped_unit_length, fix_sign, line_disc_chord, point_segment_closest, point_segment_dist2,
+};
+use crate::{Point2, Segment, Vec2};
+
+/// A triangle with precomputed edge normals (fixed size, so the loops unroll).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Triangle {
+    verts: [Point2; 3],
+    normals: [Vec2; 3],
+    offsets: [f64; 3],
+    margin_m: f64,
+}
+
+/// A convex polygon with precomputed edge normals.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Polygon {
+    verts: Vec<Point2>,
+    normals: Vec<Vec2>,
+    offsets: Vec<f64>,
+    margin_m: f64,
+}
+
+/// Counter-clockwise vertices, outward unit edge normals and edge offsets.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PolyView<'a> {
+    verts: &'a [Point2],
+    normals: &'a [Vec2],
+    offsets: &'a [f64],
+    margin_m: f64,
+}
+
+/// Outward normal and offset of the edge `a -> b` of a counter-clockwise polygon.
+fn edge_normal(a: Point2, b: Point2) -> (Vec2, f64) {
+    let t = b - a;
+    let len = t.length();
+    let n = Vec2::new(t.y / len, -t.x / len);
+    (n, n.dot(a.to_vec()))
+}
+
+impl Triangle {
+    /// `verts` counter-clockwise and non-degenerate (checked by the caller).
+    pub(crate) fn new(verts: [Point2; 3], margin_m: f64) -> Self {
+        let mut normals = [Vec2::ZERO; 3];
+        let mut offsets = [0.0; 3];
+        for i in 0..3 {
+            let (n, d) = edge_normal(verts[i], verts[(i + 1) % 3]);
+            normals[i] = n;
+            offsets[i] = d;
+        }
+        Self {
+            verts,
+            normals,
+            offsets,
+            margin_m,
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn view(&self) -> PolyView<'_> {
+        PolyView {
+            verts: &self.verts,
+            normals: &self.normals,
+            offsets: &self.offsets,
+            margin_m: self.margin_m,
+        }
+    }
+
+    pub(crate) fn vertices(&self) -> &[Point2] {
+        &self.verts
+    }
+}
+
+impl Polygon {
+    /// `verts` counter-clockwise and strictly convex (checked by the caller).
+    pub(crate) fn new(verts: Vec<Point2>, margin_m: f64) -> Self {
+        let n = verts.len();
+        let (normals, offsets) = (0..n)
+            .map(|i| edge_normal(verts[i], verts[(i + 1) % n]))
+            .unzip();
+        Self {
+            verts,
+            normals,
+            offsets,
+            margin_m,
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn view(&self) -> PolyView<'_> {
+        PolyView {
+            verts: &self.verts,
+            normals: &self.normals,
+            offsets: &self.offsets,
+            margin_m: self.margin_m,
+        }
+    }
+
+    pub(crate) fn vertices(&self) -> &[Point2] {
+        &self.verts
+    }
+}
+
+/// Narrows the open interval `(lo, hi)` of `t` to where `min < a + b t < max`.
+#[inline(always)]
+fn clip_slab(lo: &mut f64, hi: &mut f64, a: f64, b: f64, min: f64, max: f64) {
+    if b == 0.0 {
+        if !(a > min && a < max) {
+            *lo = f64::INFINITY;
+            *hi = f64::NEG_INFINITY;
+        }
+    } else {
+        let t1 = (min - a) / b;
+        let t2 = (max - a) / b;
+        let (t1, t2) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+        *lo = lo.max(t1);
+        *hi = hi.min(t2);
+    }
+}
+
+impl PolyView<'_> {
+    #[inline(always)]
+    fn edge(&self, i: usize) -> (Point2, Point2) {
+        let j = if i + 1 == self.verts.len() { 0 } else { i + 1 };
+        (self.verts[i], self.verts[j])
+    }
+
+    /// Largest edge function: negative exactly inside the base polygon, where it is minus
+    /// the depth.
+    #[inline(always)]
+    fn edge_max(&self, p: Point2) -> f64 {
+        let mut h = f64::NEG_INFINITY;
+        for (n, d) in self.normals.iter().zip(self.offsets) {
+            h = h.max(n.x * p.x + n.y * p.y - d);
+        }
+        h
+    }
+
+    /// Distance from `p` to the boundary of the base polygon, and the nearest point.
+    fn boundary_closest(&self, p: Point2) -> (f64, Point2) {
+        let mut best = (f64::INFINITY, p);
+        for i in 0..self.verts.len() {
+            let (a, b) = self.edge(i);
+            let (d2, q) = point_segment_closest(p, a, b);
+            if d2 < best.0 {
+                best = (d2, q);
+            }
+        }
+        (best.0.sqrt(), best.1)
+    }
+
+    #[inline]
+    pub(crate) fn contains(&self, p: Point2) -> bool {
+        let h = self.edge_max(p);
+        if h < 0.0 {
+            return true;
+        }
+        let m = self.margin_m;
+        m > 0.0 && h < m && self.boundary_closest(p).0 < m
+    }
+
+    #[inline]
+    pub(crate) fn clearance(&self, p: Point2) -> f64 {
+        let h = self.edge_max(p);
+        if h < 0.0 {
+            h - self.margin_m
+        } else {
+            self.boundary_closest(p).0.max(h) - self.margin_m
+        }
+    }
+
+    /// Separating-axis test of the closed segment against the open base polygon.
+    #[inline(always)]
+    fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
+        for (n, d) in self.normals.iter().zip(self.offsets) {
+            let a = n.x * s.x + n.y * s.y - d;
+            let b = n.x * e.x + n.y * e.y - d;
+            if a >= 0.0 && b >= 0.0 {
+                return false;
+            }
+        }
+        let dv = e - s;
+        if dv.x == 0.0 && dv.y == 0.0 {
+            return true;
+        }
+        let (mut pos, mut neg) = (false, false);
+        for v in self.verts {
+            let c = dv.cross(*v - s);
+            pos |= c > 0.0;
+            neg |= c < 0.0;
+        }
+        pos && neg
+    }
+
+    /// No edge normal separates the segment from the polygon grown by `m` along its normals
+    /// (a superset of the rounded polygon).
+    #[inline(always)]
+    fn segment_may_hit_mitred(&self, s: Point2, e: Point2, m: f64) -> bool {
+        for (n, d) in self.normals.iter().zip(self.offsets) {
+            let a = n.x * s.x + n.y * s.y - d;
+            let b = n.x * e.x + n.y * e.y - d;
+            if a >= m && b >= m {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Distance between a segment that does not enter the base polygon and the polygon.
+    fn segment_distance_outside(&self, s: Point2, e: Point2) -> f64 {
+        let mut d2 = f64::INFINITY;
+        for i in 0..self.verts.len() {
+            let (a, b) = self.edge(i);
+            d2 = d2
+                .min(point_segment_dist2(s, a, b))
+                .min(point_segment_dist2(e, a, b))
+                .min(point_segment_dist2(a, s, e));
+        }
+        d2.sqrt()
+    }
+
+    #[inline]
+    pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
+        let (s, e) = (seg.start, seg.end);
+        let m = self.margin_m;
+        if m == 0.0 {
+            return self.segment_hits_base(s, e);
+        }
+        self.segment_may_hit_mitred(s, e, m)
+            && (self.segment_hits_base(s, e) || self.segment_distance_outside(s, e) < m)
+    }
+
+    /// Open chord `(lo, hi)` of the line `s + t d` in the base polygon (Cyrus-Beck).
+    fn base_chord(&self, s: Point2, d: Vec2) -> (f64, f64) {
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        for (n, off) in self.normals.iter().zip(self.offsets) {
+            clip_slab(
+                &mut lo,
+                &mut hi,
+                n.dot(s.to_vec()) - off,
+                n.dot(d),
+                f64::NEG_INFINITY,
+                0.0,
+            );
+        }
+        (lo, hi)
+    }
+
+    pub(crate) fn segment_exposure(&self, seg: &Segment) -> f64 {
+        let (s, d) = (seg.start, seg.delta());
+        let m = self.margin_m;
+        let (mut lo, mut hi) = self.base_chord(s, d);
+        if m > 0.0 {
+            let m2 = m * m;
+            for i in 0..self.verts.len() {
+                let (a, b) = self.edge(i);
+                if let Some((l, h)) = line_disc_chord(s, d, a, m2) {
+                    lo = lo.min(l);
+                    hi = hi.max(h);
+                }
+                // Edge rectangle: 0 < tangent coordinate < length, |normal coordinate| < m.
+                let n = self.normals[i];
+                let tan = n.perp();
+                let len = (b - a).length();
+                let f = s - a;
+                let (mut rl, mut rh) = (f64::NEG_INFINITY, f64::INFINITY);
+                clip_slab(&mut rl, &mut rh, tan.dot(f), tan.dot(d), 0.0, len);
+                clip_slab(&mut rl, &mut rh, n.dot(f), n.dot(d), -m, m);
+                if rl < rh {
+                    lo = lo.min(rl);
+                    hi = hi.max(rh);
+                }
+            }
+        }
+        if lo < hi {
+            clipped_unit_length(lo, hi) * seg.length_m()
+        } else {
+            0.0
+        }
+    }
+
+    /// Minimum over `t` in `[0, 1]` of `max_i g_i(s + t (e - s))` (convex, piecewise linear),
+    /// by bisection on the sign of its slope.
+    fn deepest_edge_max(&self, s: Point2, e: Point2) -> f64 {
+        let eval = |t: f64| {
+            let p = s.lerp(e, t);
+            let mut best = (f64::NEG_INFINITY, 0.0);
+            for (n, d) in self.normals.iter().zip(self.offsets) {
+                let g = n.x * p.x + n.y * p.y - d;
+                if g > best.0 {
+                    best = (g, n.dot(e - s));
+                }
+            }
+            best
+        };
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        let mut best = eval(0.0).0.min(eval(1.0).0);
+        for _ in 0..64 {
+            let mid = 0.5 * (lo + hi);
+            if !(mid > lo && mid < hi) {
+                break;
+            }
+            let (g, slope) = eval(mid);
+            best = best.min(g);
+            if slope > 0.0 {
+                hi = mid;
+            } else if slope < 0.0 {
+                lo = mid;
+            } else {
+                break;
+            }
+        }
+        best
+    }
+
+    pub(crate) fn segment_clearance(&self, seg: &Segment) -> f64 {
+        let (s, e) = (seg.start, seg.end);
+        let raw = if self.segment_hits_base(s, e) {
+            self.deepest_edge_max(s, e)
+        } else {
+            self.segment_distance_outside(s, e)
+        };
+        fix_sign(raw - self.margin_m, self.segment_intersects(seg))
+    }
+}
+
+impl ArcClearance for PolyView<'_> {
+    fn sample(&self, arc: &ArcGeom, s: f64, w: f64) -> ArcSample {
+        let (p, tan) = arc.point_tangent(s);
+        let kappa = arc.curvature();
+        let m = self.margin_m;
+        // Each edge function along the arc has |g'| = |n . tangent| and |g''| <= kappa.
+        let (mut h, mut lo_h, mut hi_h) = (f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let curve = 0.5 * kappa * w * w;
+        for (n, d) in self.normals.iter().zip(self.offsets) {
+            let g = n.x * p.x + n.y * p.y - d;
+            let spread = n.dot(tan).abs() * w + curve;
+            h = h.max(g);
+            lo_h = lo_h.max(g - spread);
+            hi_h = hi_h.max(g + spread);
+        }
+        if h < 0.0 {
+            let mut smp = ArcSample::lipschitz(h - m, w);
+            smp.lower = smp.lower.max(lo_h - m);
+            if hi_h < 0.0 {
+                smp.upper = smp.upper.min(hi_h - m);
+            }
+            return smp;
+        }
+        let (dist, q) = self.boundary_closest(p);
+        let sd = dist.max(h);
+        let mut smp = ArcSample::lipschitz(sd - m, w);
+        smp.lower = smp.lower.max(lo_h - m);
+        let delta = sd - w;
+        if delta > 0.0 && dist > 0.0 {
+            // The whole interval is outside the base polygon, where the distance is C^{1,1}
+            // with |Hessian| <= 1 / distance.
+            let slope = (p - q).dot(tan) / dist;
+            smp = smp.with_second_order(slope, 1.0 / delta + kappa, w);
+        }
+        smp
+    }
+}
