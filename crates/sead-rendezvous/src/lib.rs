@@ -1,1 +1,74 @@
-//! sead-rendezvous (skeleton)
+//! # sead-rendezvous
+//!
+//! Cooperative arrival of several UAVs (paper Sec. 5, Algorithm 3 CRSG): each UAV has a
+//! [`Leg`] (its path, typically a Dubins chain at `r_max = v_max / omega`, its speed range and
+//! turn rate); [`coordinate`] computes the ETA (Eq. 19, or per-UAV offsets for sequential
+//! arrival) and gives every UAV a [`Maneuver`]: speed control (Eq. 20), or path control with
+//! the extra distance `dD = ETA * v_min - D`, threshold `sigma = 4 pi r_max / 5`, and either
+//! `k_c` circling loops (Eqs. 21, 24, 25) or one Nelder-Mead detour (Eqs. 23, 26-33).
+//! The result is a [`Schedule`]: per UAV the maneuver, the final path as primitives, the
+//! (constant) speed, the arrival time and the absolute ETA error.
+//!
+//! Beyond the paper: [`arrive_at`] (one UAV at a given time), [`fixed_length_dubins`] and
+//! [`lengthen`] (a path of exactly a given length), exact threat checks of the loop circle
+//! and of the detour pieces, and a 1-D polish after the simplex so a detour adds `dD` to
+//! about 1e-9 m.
+//!
+//! ## Choices (documented deviations)
+//!
+//! - **Loop radius r_max.** Eqs. (21)-(22) literally say loops at r_min and radius
+//!   `dD / (2 pi k_c)`, but Table 8 adds `2 pi r_max` (U3: 5.341 km = 2 pi 0.85 km); a loop at
+//!   r_max is flyable at every speed up to v_max, so loops are flown at r_max and the speed
+//!   is re-solved with Eq. (24). Only if that speed would exceed v_max is the literal Eq. (22)
+//!   radius used (at v_min, when it is at least v_min / omega), else a detour.
+//! - **Loop geometry.** The loop circle is tangent to the path at the loop point (the loop
+//!   starts and ends at the path's pose there), in the path's turning sense on an arc, a
+//!   random sense on a segment; the whole circle is checked with
+//!   [`sead_geom::ThreatField::intersects`].
+//! - **Detour.** Flown at v_min (Eq. 24, "otherwise") with Dubins pieces at r_max, so
+//!   `r >= v / omega` holds; Eq. (26) uses the original path's section length between B1
+//!   and B2, so the whole path grows by exactly dD.
+//! - **Speed profile.** Every UAV flies one constant speed over its whole path.
+//!
+//! This crate depends on sead-geom, sead-dubins and sead-swarm (for the simplex) only; it
+//! must not depend on sead-ppg or sead-sim. It knows nothing about how paths were found.
+//! Every random choice comes from the `&mut` generator passed in.
+//!
+//! ```
+//! use sead_geom::ThreatField;
+//! use sead_rendezvous::{coordinate, paper, ArrivalMode, Maneuver};
+//!
+//! let legs = paper::table8_legs().unwrap();
+//! let field = ThreatField::new(vec![]);
+//! let mut rng = sead_rendezvous::rng_from_seed(2024);
+//! let schedule = coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng).unwrap();
+//! assert!((schedule.reference_s - 279.1).abs() < 1e-9); // U4: 22.328 km at 80 m/s
+//! let u1 = &schedule.uavs[0];
+//! assert!(matches!(u1.maneuver, Maneuver::Detour { .. }));
+//! assert!((u1.added_length_m() - 1340.0).abs() < 1e-6);
+//! let u3 = &schedule.uavs[2];
+//! assert!((u3.speed_mps - 76.05).abs() < 0.01);
+//! for u in &schedule.uavs {
+//!     assert!(u.eta_error_s < 1e-6);
+//! }
+//! ```
+
+mod error;
+mod leg;
+mod maneuver;
+pub mod paper;
+mod path;
+mod schedule;
+
+pub use error::RendezvousError;
+pub use leg::Leg;
+pub use maneuver::{
+    DetourParams, Lengthened, PathChange, fixed_length_dubins, insert_detour, insert_loops,
+    lengthen, loops_at,
+};
+pub use path::{FlightPath, JOIN_TOLERANCE_M, JOIN_TOLERANCE_RAD, MIN_PIECE_M};
+pub use schedule::{
+    ArrivalMode, Maneuver, RendezvousParams, Schedule, UavSchedule, arrive_at, coordinate,
+    coordinate_with, eta_s, target_times_s,
+};
+pub use sead_swarm::{SwarmRng, rng_from_seed};

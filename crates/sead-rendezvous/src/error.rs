@@ -1,0 +1,190 @@
+//! Errors of this crate.
+
+use sead_dubins::DubinsError;
+use sead_swarm::SwarmError;
+
+/// Why a leg, a maneuver or a rendezvous could not be built.
+///
+/// Every variant that concerns one UAV names it (`uav_id`) and carries the numbers, with
+/// their units, that made the request infeasible.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RendezvousError {
+    /// A path has no primitive of positive length.
+    #[error("the path is empty (no primitive of positive length)")]
+    EmptyPath,
+    /// A number of a path primitive is NaN or infinite.
+    #[error("primitive {index} of the path has a non-finite coordinate, radius or angle")]
+    NonFinitePrimitive {
+        /// Index of the offending primitive (after zero-length pieces are dropped).
+        index: usize,
+    },
+    /// Two consecutive primitives do not join (position or heading jump).
+    #[error(
+        "primitive {index} does not start where the previous one ends: gap {gap_m} m, heading jump {heading_jump_rad} rad"
+    )]
+    Discontinuous {
+        /// Index of the primitive that does not join its predecessor.
+        index: usize,
+        /// Distance between the previous end point and this start point, metres.
+        gap_m: f64,
+        /// Absolute heading difference at the joint, radians.
+        heading_jump_rad: f64,
+    },
+    /// A speed range is not `0 < v_min <= v_max < inf`.
+    #[error(
+        "UAV {uav_id}: speed range must satisfy 0 < v_min <= v_max, got [{min_speed_mps}, {max_speed_mps}] m/s"
+    )]
+    BadSpeedRange {
+        /// The UAV.
+        uav_id: String,
+        /// Minimum speed given, m/s.
+        min_speed_mps: f64,
+        /// Maximum speed given, m/s.
+        max_speed_mps: f64,
+    },
+    /// A turn rate is not positive and finite.
+    #[error("UAV {uav_id}: turn rate must be positive and finite, got {turn_rate_radps} rad/s")]
+    BadTurnRate {
+        /// The UAV.
+        uav_id: String,
+        /// Turn rate given, rad/s.
+        turn_rate_radps: f64,
+    },
+    /// An arc of the leg's path is tighter than the UAV can fly at its maximum speed.
+    #[error(
+        "UAV {uav_id}: arc {index} has radius {radius_m} m, below r_max = v_max / omega = {min_radius_m} m"
+    )]
+    ArcTooTight {
+        /// The UAV.
+        uav_id: String,
+        /// Index of the arc in the path.
+        index: usize,
+        /// Its radius, metres.
+        radius_m: f64,
+        /// The smallest radius accepted, metres.
+        min_radius_m: f64,
+    },
+    /// `coordinate` was given no legs.
+    #[error("no legs to coordinate")]
+    NoLegs,
+    /// Sequential mode: the number of offsets differs from the number of legs.
+    #[error("sequential arrival needs one offset per leg: {legs} legs, {offsets} offsets")]
+    OffsetCountMismatch {
+        /// Number of legs.
+        legs: usize,
+        /// Number of offsets.
+        offsets: usize,
+    },
+    /// A requested time (reference, offset or arrival) is NaN or infinite.
+    #[error("{what} must be finite, got {value_s} s")]
+    NonFiniteTime {
+        /// Which time.
+        what: &'static str,
+        /// The value given, seconds.
+        value_s: f64,
+    },
+    /// The UAV cannot arrive as early as required even at full speed.
+    #[error(
+        "UAV {uav_id} is too slow: its minimum flight time is {min_time_s} s (D = {length_m} m at {max_speed_mps} m/s), but it must arrive at {required_s} s"
+    )]
+    TooSlow {
+        /// The UAV.
+        uav_id: String,
+        /// `D / v_max`, seconds.
+        min_time_s: f64,
+        /// The arrival time asked for, seconds.
+        required_s: f64,
+        /// Path length D, metres.
+        length_m: f64,
+        /// v_max, m/s.
+        max_speed_mps: f64,
+    },
+    /// No loop point whose whole loop circle clears every threat was found.
+    #[error(
+        "UAV {uav_id}: no loop point found after {tries} tries ({loops} loop(s) of radius {radius_m} m); every candidate circle enters a threat"
+    )]
+    NoLoopPoint {
+        /// The UAV (empty for a bare path).
+        uav_id: String,
+        /// Loops wanted.
+        loops: u32,
+        /// Loop radius, metres.
+        radius_m: f64,
+        /// Loop points tried.
+        tries: u32,
+    },
+    /// No threat-free detour adding exactly the wanted length was found.
+    #[error(
+        "UAV {uav_id}: no detour adding {extra_m} m found after {tries} tries (best |residual| {best_residual_m} m; {blocked} candidate(s) blocked by threats)"
+    )]
+    NoDetour {
+        /// The UAV (empty for a bare path).
+        uav_id: String,
+        /// Extra length wanted, metres.
+        extra_m: f64,
+        /// Candidates (B1, B2, start of the simplex) tried.
+        tries: u32,
+        /// Candidates whose exact-length path entered a threat.
+        blocked: u32,
+        /// Smallest |added length - extra| seen among candidates, metres.
+        best_residual_m: f64,
+    },
+    /// Loops at r_max would need more than v_max, and the paper's Eq. (22) radius at v_min
+    /// is below the minimum turn radius, and no detour works either.
+    #[error("UAV {uav_id}: extra length {extra_m} m cannot be flown: {reason}")]
+    NoManeuver {
+        /// The UAV.
+        uav_id: String,
+        /// Extra length needed, metres.
+        extra_m: f64,
+        /// What failed.
+        reason: String,
+    },
+    /// An extra length or a path length asked for is negative, NaN or infinite.
+    #[error("{what} must be finite and non-negative, got {value_m} m")]
+    BadLength {
+        /// Which length.
+        what: &'static str,
+        /// The value given, metres.
+        value_m: f64,
+    },
+    /// A fixed-length Dubins path was asked shorter than the shortest path.
+    #[error("a Dubins path of {required_m} m was asked for, but the shortest is {shortest_m} m")]
+    ShorterThanShortest {
+        /// Length asked for, metres.
+        required_m: f64,
+        /// Shortest Dubins length, metres.
+        shortest_m: f64,
+    },
+    /// A point on the path was asked outside `[0, length]`.
+    #[error("arc length {s_m} m lies outside the path [0, {length_m}] m")]
+    OutsidePath {
+        /// Arc length asked for, metres.
+        s_m: f64,
+        /// Path length, metres.
+        length_m: f64,
+    },
+    /// A loop count of zero, or a radius that is not positive and finite.
+    #[error("bad loop request: {loops} loop(s) of radius {radius_m} m")]
+    BadLoop {
+        /// Loops asked for.
+        loops: u32,
+        /// Radius asked for, metres.
+        radius_m: f64,
+    },
+    /// A retry budget or tolerance of [`crate::RendezvousParams`] is invalid.
+    #[error("invalid rendezvous parameter {name}: {reason}")]
+    InvalidParameter {
+        /// Which parameter.
+        name: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// A Dubins computation failed.
+    #[error(transparent)]
+    Dubins(#[from] DubinsError),
+    /// The simplex search failed to start.
+    #[error(transparent)]
+    Swarm(#[from] SwarmError),
+}

@@ -1,0 +1,476 @@
+//! ETA, the per-UAV strategy (speed control, circling, detour) and the schedule
+//! (paper Sec. 5.1-5.3, Eqs. 19-24, Algorithm 3 CRSG).
+
+use core::f64::consts::TAU;
+
+use rand::{Rng, SeedableRng};
+use sead_geom::{Pose2, Primitive, ThreatField};
+use serde::{Deserialize, Serialize};
+
+use crate::maneuver::{DetourParams, Lengthened, PathChange, insert_detour, insert_loops};
+use crate::{FlightPath, Leg, RendezvousError};
+
+/// Relative slack on the time window `[T_min, T_max]` (floating-point noise only).
+const TIME_REL_TOL: f64 = 1e-12;
+
+/// What a UAV does to arrive on time.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Maneuver {
+    /// Fly the original path at `speed_mps` (paper Eq. 20).
+    SpeedControl {
+        /// Constant speed, m/s.
+        speed_mps: f64,
+    },
+    /// `loops` full circles of radius `radius_m` at arc length `at_m` of the original path,
+    /// then the rest of the path, all at `speed_mps` (paper Eqs. 21, 24, 25).
+    Circling {
+        /// Number of full turns k_c.
+        loops: u32,
+        /// Loop point, arc length on the original path, metres.
+        at_m: f64,
+        /// Loop radius, metres (r_max; see the crate docs).
+        radius_m: f64,
+        /// Loop sense: counter-clockwise (left) when true.
+        counter_clockwise: bool,
+        /// Constant speed re-solved by Eq. (24), m/s.
+        speed_mps: f64,
+    },
+    /// The section `[b1_m, b2_m]` of the original path replaced by B1 -> B -> B2
+    /// (paper Eqs. 23, 26).
+    Detour {
+        /// B1, arc length on the original path, metres.
+        b1_m: f64,
+        /// B2, arc length on the original path, metres.
+        b2_m: f64,
+        /// The detour pose B.
+        pose_b: Pose2,
+        /// Length added, metres (dD within the tolerance).
+        extra_length_m: f64,
+        /// Constant speed, m/s (v_min up to the length residual).
+        speed_mps: f64,
+    },
+}
+
+impl Maneuver {
+    /// The constant speed flown, m/s.
+    pub fn speed_mps(&self) -> f64 {
+        match *self {
+            Maneuver::SpeedControl { speed_mps }
+            | Maneuver::Circling { speed_mps, .. }
+            | Maneuver::Detour { speed_mps, .. } => speed_mps,
+        }
+    }
+
+    /// Short name: `speed`, `circling` or `detour`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Maneuver::SpeedControl { .. } => "speed",
+            Maneuver::Circling { .. } => "circling",
+            Maneuver::Detour { .. } => "detour",
+        }
+    }
+}
+
+/// When the UAVs must arrive.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum ArrivalMode {
+    /// All at the same time, the ETA of Eq. (19): the largest minimum flight time.
+    Simultaneous,
+    /// UAV `i` at `reference + offsets_s[i]`. With `reference_s: None` the reference is the
+    /// earliest feasible one, `max_i (T_min,i - offset_i)` (Eq. 19 generalised); with a
+    /// given reference a UAV may be too slow ([`RendezvousError::TooSlow`]).
+    Sequential {
+        /// Per-UAV offsets from the reference, seconds, in leg order.
+        offsets_s: Vec<f64>,
+        /// The common reference time, seconds, or `None` for the earliest feasible.
+        reference_s: Option<f64>,
+    },
+}
+
+/// Settings of [`coordinate_with`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RendezvousParams {
+    /// Loop points tried per UAV before [`RendezvousError::NoLoopPoint`].
+    pub loop_tries: u32,
+    /// The detour search.
+    pub detour: DetourParams,
+}
+
+impl Default for RendezvousParams {
+    fn default() -> Self {
+        Self {
+            loop_tries: 256,
+            detour: DetourParams::default(),
+        }
+    }
+}
+
+impl RendezvousParams {
+    /// # Errors
+    /// [`RendezvousError::InvalidParameter`].
+    pub fn check(&self) -> Result<(), RendezvousError> {
+        if self.loop_tries == 0 {
+            return Err(RendezvousError::InvalidParameter {
+                name: "loop_tries",
+                reason: "must be at least 1".to_owned(),
+            });
+        }
+        self.detour.check()
+    }
+}
+
+/// One UAV's part of the schedule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UavSchedule {
+    /// The UAV.
+    pub uav_id: String,
+    /// The strategy used.
+    pub maneuver: Maneuver,
+    /// The path flown, from the start to the rendezvous point.
+    pub path: FlightPath,
+    /// Original path length D, metres.
+    pub original_length_m: f64,
+    /// Speed profile: constant along the whole path (every strategy here flies one speed),
+    /// m/s.
+    pub speed_mps: f64,
+    /// The time it must arrive at, seconds.
+    pub target_arrival_s: f64,
+    /// The time it arrives at flying `path` at `speed_mps`, seconds.
+    pub arrival_s: f64,
+    /// |arrival - target|, seconds (the paper's absolute ETA error, Fig. 23).
+    pub eta_error_s: f64,
+    /// Candidates tried by the maneuver search (0 for speed control).
+    pub tries: u32,
+}
+
+impl UavSchedule {
+    /// Length added to the original path, metres.
+    pub fn added_length_m(&self) -> f64 {
+        self.path.length_m() - self.original_length_m
+    }
+
+    /// The final path's primitives.
+    pub fn primitives(&self) -> &[Primitive] {
+        self.path.primitives()
+    }
+}
+
+/// Everyone's plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Schedule {
+    /// The common reference time: the ETA (simultaneous), or the sequential reference,
+    /// seconds.
+    pub reference_s: f64,
+    /// One entry per leg, in leg order.
+    pub uavs: Vec<UavSchedule>,
+}
+
+impl Schedule {
+    /// Largest absolute ETA error over the UAVs, seconds.
+    pub fn max_eta_error_s(&self) -> f64 {
+        self.uavs.iter().map(|u| u.eta_error_s).fold(0.0, f64::max)
+    }
+}
+
+/// The ETA of the swarm (paper Eq. 19): `max_i D_i / v_max,i`, seconds; `None` without legs.
+///
+/// ```
+/// use sead_rendezvous::{eta_s, paper};
+/// let legs = paper::table8_legs().unwrap();
+/// assert!((eta_s(&legs).unwrap() - 279.1).abs() < 1e-9);
+/// ```
+pub fn eta_s(legs: &[Leg]) -> Option<f64> {
+    legs.iter().map(Leg::min_time_s).reduce(f64::max)
+}
+
+/// The target arrival time of each leg, seconds, and the reference time.
+///
+/// # Errors
+/// [`RendezvousError::NoLegs`], [`RendezvousError::OffsetCountMismatch`],
+/// [`RendezvousError::NonFiniteTime`].
+pub fn target_times_s(
+    legs: &[Leg],
+    mode: &ArrivalMode,
+) -> Result<(f64, Vec<f64>), RendezvousError> {
+    let eta = eta_s(legs).ok_or(RendezvousError::NoLegs)?;
+    match mode {
+        ArrivalMode::Simultaneous => Ok((eta, vec![eta; legs.len()])),
+        ArrivalMode::Sequential {
+            offsets_s,
+            reference_s,
+        } => {
+            if offsets_s.len() != legs.len() {
+                return Err(RendezvousError::OffsetCountMismatch {
+                    legs: legs.len(),
+                    offsets: offsets_s.len(),
+                });
+            }
+            if let Some(&bad) = offsets_s.iter().find(|o| !o.is_finite()) {
+                return Err(RendezvousError::NonFiniteTime {
+                    what: "arrival offset",
+                    value_s: bad,
+                });
+            }
+            let reference = match reference_s {
+                Some(r) if !r.is_finite() => {
+                    return Err(RendezvousError::NonFiniteTime {
+                        what: "reference time",
+                        value_s: *r,
+                    });
+                }
+                Some(r) => *r,
+                None => legs
+                    .iter()
+                    .zip(offsets_s)
+                    .map(|(l, o)| l.min_time_s() - o)
+                    .fold(f64::NEG_INFINITY, f64::max),
+            };
+            Ok((reference, offsets_s.iter().map(|o| reference + o).collect()))
+        }
+    }
+}
+
+fn name_uav(err: RendezvousError, uav: &str) -> RendezvousError {
+    match err {
+        RendezvousError::NoLoopPoint {
+            loops,
+            radius_m,
+            tries,
+            ..
+        } => RendezvousError::NoLoopPoint {
+            uav_id: uav.to_owned(),
+            loops,
+            radius_m,
+            tries,
+        },
+        RendezvousError::NoDetour {
+            extra_m,
+            tries,
+            blocked,
+            best_residual_m,
+            ..
+        } => RendezvousError::NoDetour {
+            uav_id: uav.to_owned(),
+            extra_m,
+            tries,
+            blocked,
+            best_residual_m,
+        },
+        other => other,
+    }
+}
+
+/// The schedule entry of a path flown at constant speed.
+fn entry(
+    leg: &Leg,
+    target_s: f64,
+    maneuver_of: impl FnOnce(f64) -> Maneuver,
+    lengthened: Lengthened,
+) -> UavSchedule {
+    let len = lengthened.path.length_m();
+    // Eq. (20) / (24): the speed that makes the arrival exact, kept inside the range
+    // (it lies inside up to rounding by construction).
+    let speed_mps = (len / target_s).clamp(leg.min_speed_mps(), leg.max_speed_mps());
+    let arrival_s = len / speed_mps;
+    UavSchedule {
+        uav_id: leg.uav_id().to_owned(),
+        maneuver: maneuver_of(speed_mps),
+        path: lengthened.path,
+        original_length_m: leg.length_m(),
+        speed_mps,
+        target_arrival_s: target_s,
+        arrival_s,
+        eta_error_s: (arrival_s - target_s).abs(),
+        tries: lengthened.tries,
+    }
+}
+
+/// Plans one UAV to arrive at `arrival_s` (beyond the paper as a reusable function; the
+/// body of Algorithm 3 for one UAV).
+///
+/// - `T_min <= arrival_s <= T_max`: speed control, `v = D / arrival_s` (Eq. 20).
+/// - `arrival_s > T_max`: path control with `dD = arrival_s * v_min - D` (Sec. 5.2.1) and
+///   `sigma = 4 pi r_max / 5`. If `dD >= sigma`: `k_c = ceil(dD / (2 pi r_max))` loops at
+///   radius r_max (Table 8's reading of Eqs. 21-22; see the crate docs) and speed
+///   `(D + 2 pi k_c r_max) / arrival_s` (Eq. 24). Should that speed exceed v_max, the
+///   literal Eq. (22) radius `dD / (2 pi k_c)` at v_min is used when it is at least
+///   v_min / omega, else a detour. If `dD < sigma`: one detour of dD (Eq. 23) flown at v_min
+///   (speed re-solved from the exact added length).
+///
+/// # Errors
+/// [`RendezvousError::TooSlow`] when `arrival_s < T_min`, [`RendezvousError::NonFiniteTime`],
+/// [`RendezvousError::NoLoopPoint`] / [`RendezvousError::NoDetour`] naming the UAV, and
+/// parameter errors.
+pub fn arrive_at<R: Rng + ?Sized>(
+    leg: &Leg,
+    arrival_s: f64,
+    field: &ThreatField,
+    params: &RendezvousParams,
+    rng: &mut R,
+) -> Result<UavSchedule, RendezvousError> {
+    params.check()?;
+    if !arrival_s.is_finite() {
+        return Err(RendezvousError::NonFiniteTime {
+            what: "arrival time",
+            value_s: arrival_s,
+        });
+    }
+    let d = leg.length_m();
+    let t_min = leg.min_time_s();
+    let t_max = leg.max_time_s();
+    let unchanged = Lengthened {
+        path: leg.path().clone(),
+        change: PathChange::None,
+        tries: 0,
+        blocked: 0,
+    };
+    if arrival_s < t_min * (1.0 - TIME_REL_TOL) {
+        return Err(RendezvousError::TooSlow {
+            uav_id: leg.uav_id().to_owned(),
+            min_time_s: t_min,
+            required_s: arrival_s,
+            length_m: d,
+            max_speed_mps: leg.max_speed_mps(),
+        });
+    }
+    if arrival_s <= t_max * (1.0 + TIME_REL_TOL) {
+        return Ok(entry(
+            leg,
+            arrival_s,
+            |speed_mps| Maneuver::SpeedControl { speed_mps },
+            unchanged,
+        ));
+    }
+    let uav = leg.uav_id();
+    let extra_m = arrival_s * leg.min_speed_mps() - d;
+    let r_max = leg.max_turn_radius_m();
+    let detour = |rng: &mut R| -> Result<UavSchedule, RendezvousError> {
+        let l = insert_detour(leg.path(), extra_m, r_max, field, &params.detour, rng)
+            .map_err(|e| name_uav(e, uav))?;
+        let change = l.change;
+        Ok(entry(
+            leg,
+            arrival_s,
+            |speed_mps| detour_maneuver(&change, speed_mps),
+            l,
+        ))
+    };
+    if extra_m < leg.maneuver_threshold_m() {
+        return detour(rng);
+    }
+    // Eq. (21) with the loop radius r_max (Table 8), Eq. (24) for the speed.
+    let k = (extra_m / (TAU * r_max)).ceil().max(1.0);
+    let loops = u32::try_from(k as u64).unwrap_or(u32::MAX);
+    let speed_at_r_max = (d + TAU * r_max * f64::from(loops)) / arrival_s;
+    let radius_m = if speed_at_r_max <= leg.max_speed_mps() * (1.0 + TIME_REL_TOL) {
+        r_max
+    } else {
+        // Literal Eq. (22): the loops add exactly dD at v_min, flyable if r >= v_min / omega.
+        let r = extra_m / (TAU * f64::from(loops));
+        if r < leg.min_turn_radius_m() {
+            return detour(rng);
+        }
+        r
+    };
+    let l = insert_loops(leg.path(), loops, radius_m, field, params.loop_tries, rng)
+        .map_err(|e| name_uav(e, uav))?;
+    let PathChange::Loops {
+        loops,
+        at_m,
+        radius_m,
+        counter_clockwise,
+    } = l.change
+    else {
+        return Err(RendezvousError::NoManeuver {
+            uav_id: uav.to_owned(),
+            extra_m,
+            reason: "loop search returned no loop".to_owned(),
+        });
+    };
+    Ok(entry(
+        leg,
+        arrival_s,
+        |speed_mps| Maneuver::Circling {
+            loops,
+            at_m,
+            radius_m,
+            counter_clockwise,
+            speed_mps,
+        },
+        l,
+    ))
+}
+
+fn detour_maneuver(change: &PathChange, speed_mps: f64) -> Maneuver {
+    match *change {
+        PathChange::Detour {
+            b1_m,
+            b2_m,
+            pose_b,
+            extra_length_m,
+        } => Maneuver::Detour {
+            b1_m,
+            b2_m,
+            pose_b,
+            extra_length_m,
+            speed_mps,
+        },
+        _ => Maneuver::SpeedControl { speed_mps },
+    }
+}
+
+/// The cooperative rendezvous strategy (paper Algorithm 3, CRSG) with default parameters.
+///
+/// # Errors
+/// As [`coordinate_with`].
+///
+/// ```
+/// use sead_geom::ThreatField;
+/// use sead_rendezvous::{coordinate, paper, ArrivalMode, Maneuver};
+/// let legs = paper::table8_legs().unwrap();
+/// let mut rng = sead_rendezvous::rng_from_seed(1);
+/// let s = coordinate(&legs, &ArrivalMode::Simultaneous, &ThreatField::new(vec![]), &mut rng).unwrap();
+/// assert!((s.reference_s - 279.1).abs() < 1e-9);
+/// assert!(matches!(s.uavs[2].maneuver, Maneuver::Circling { loops: 1, .. }));
+/// assert!(s.max_eta_error_s() < 1e-6);
+/// ```
+pub fn coordinate<R: Rng + ?Sized>(
+    legs: &[Leg],
+    mode: &ArrivalMode,
+    field: &ThreatField,
+    rng: &mut R,
+) -> Result<Schedule, RendezvousError> {
+    coordinate_with(legs, mode, field, &RendezvousParams::default(), rng)
+}
+
+/// The cooperative rendezvous strategy (paper Algorithm 3, CRSG): target times from `mode`
+/// (Eq. 19 for simultaneous arrival), then [`arrive_at`] for every UAV.
+///
+/// Randomness: one 64-bit seed per UAV is drawn from `rng` first, in leg order, and each
+/// UAV's search uses its own `Pcg64` stream from it, so a UAV's result does not depend on
+/// how many tries another UAV needed.
+///
+/// # Errors
+/// [`RendezvousError::NoLegs`], the mode errors of [`target_times_s`], and the first UAV's
+/// error from [`arrive_at`] (it names the UAV).
+pub fn coordinate_with<R: Rng + ?Sized>(
+    legs: &[Leg],
+    mode: &ArrivalMode,
+    field: &ThreatField,
+    params: &RendezvousParams,
+    rng: &mut R,
+) -> Result<Schedule, RendezvousError> {
+    params.check()?;
+    let (reference_s, targets) = target_times_s(legs, mode)?;
+    let seeds: Vec<u64> = legs.iter().map(|_| rng.random::<u64>()).collect();
+    let uavs = legs
+        .iter()
+        .zip(&targets)
+        .zip(seeds)
+        .map(|((leg, &t), seed)| {
+            let mut uav_rng = rand_pcg::Pcg64::seed_from_u64(seed);
+            arrive_at(leg, t, field, params, &mut uav_rng)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Schedule { reference_s, uavs })
+}

@@ -1,0 +1,168 @@
+//! Property tests: arrival, speed range, loop and detour lengths, exposure, turn radius.
+
+use core::f64::consts::TAU;
+
+use proptest::prelude::*;
+use sead_geom::{Pose2, Primitive, ThreatField, ThreatSpec};
+use sead_rendezvous::{
+    ArrivalMode, DetourParams, Leg, Maneuver, Schedule, coordinate, fixed_length_dubins, paper,
+    rng_from_seed,
+};
+
+/// (length, v_min, v_max, omega) of a random UAV.
+fn uav() -> impl Strategy<Value = (f64, f64, f64, f64)> {
+    (
+        3_000.0..30_000.0f64,
+        30.0..60.0f64,
+        5.0..40.0f64,
+        0.05..0.2f64,
+    )
+        .prop_map(|(len, vmin, dv, omega)| (len, vmin, vmin + dv, omega))
+}
+
+fn legs_of(uavs: &[(f64, f64, f64, f64)]) -> Vec<Leg> {
+    uavs.iter()
+        .enumerate()
+        .map(|(i, &(len, vmin, vmax, omega))| {
+            let prims = paper::synthetic_path(len, vmax / omega, 8_000.0 * i as f64).unwrap();
+            Leg::new(format!("U{}", i + 1), prims, vmin, vmax, omega).unwrap()
+        })
+        .collect()
+}
+
+/// Every invariant a schedule must satisfy, for legs `legs` and field `field`.
+fn check_schedule(legs: &[Leg], s: &Schedule, field: &ThreatField) -> Result<(), TestCaseError> {
+    for (leg, u) in legs.iter().zip(&s.uavs) {
+        let v = u.speed_mps;
+        // Arrival within 1e-6 s of the target.
+        prop_assert!(
+            (u.arrival_s - u.target_arrival_s).abs() < 1e-6,
+            "{} {} {}",
+            u.uav_id,
+            u.arrival_s,
+            u.target_arrival_s
+        );
+        prop_assert!((u.path.length_m() / v - u.target_arrival_s).abs() < 1e-6);
+        // Speed inside the range.
+        prop_assert!(
+            v >= leg.min_speed_mps() && v <= leg.max_speed_mps(),
+            "{} {v}",
+            u.uav_id
+        );
+        // Turn radius never below v / omega at the speed flown.
+        let need = v / leg.turn_rate_radps();
+        prop_assert!(
+            u.path.min_turn_radius_m() >= need * (1.0 - 1e-9),
+            "{} {} < {need}",
+            u.uav_id,
+            u.path.min_turn_radius_m()
+        );
+        let extra = u.target_arrival_s * leg.min_speed_mps() - leg.length_m();
+        match u.maneuver {
+            Maneuver::SpeedControl { .. } => {
+                prop_assert!((u.added_length_m()).abs() < 1e-9);
+            }
+            Maneuver::Circling {
+                loops, radius_m, ..
+            } => {
+                // Each loop adds exactly 2 pi r.
+                prop_assert!((u.added_length_m() - TAU * radius_m * f64::from(loops)).abs() < 1e-6);
+                prop_assert!(TAU * radius_m * f64::from(loops) >= extra - 1e-6);
+            }
+            Maneuver::Detour { extra_length_m, .. } => {
+                // A detour adds dD within 1e-6 km (we guarantee 1e-6 m).
+                prop_assert!(
+                    (u.added_length_m() - extra).abs() < 1e-6,
+                    "{} {}",
+                    u.added_length_m(),
+                    extra
+                );
+                prop_assert!((extra_length_m - extra).abs() < 1e-6);
+            }
+        }
+        // Maneuvered paths keep zero exposure.
+        prop_assert_eq!(u.path.exposure_m(field), 0.0);
+        // The path still ends where the leg ends.
+        prop_assert!(
+            u.path
+                .end_pose()
+                .position
+                .distance(leg.path().end_pose().position)
+                < 1e-6
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn schedules_arrive_on_time_in_range_and_flyable(uavs in prop::collection::vec(uav(), 1..5), seed in any::<u64>()) {
+        let legs = legs_of(&uavs);
+        let field = ThreatField::new(vec![]);
+        let s = coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng_from_seed(seed)).unwrap();
+        let eta = legs.iter().map(Leg::min_time_s).fold(0.0, f64::max);
+        prop_assert!((s.reference_s - eta).abs() < 1e-9);
+        check_schedule(&legs, &s, &field)?;
+    }
+
+    #[test]
+    fn maneuvers_avoid_threats_near_the_path(
+        uavs in prop::collection::vec(uav(), 2..4),
+        discs in prop::collection::vec((0.0..1.0f64, 500.0..3_000.0f64, 300.0..1_500.0f64, any::<bool>()), 1..6),
+        seed in any::<u64>(),
+    ) {
+        let legs = legs_of(&uavs);
+        // Discs beside the paths: at a fraction of a leg, offset sideways, clear of the leg.
+        let mut specs = Vec::new();
+        for (i, &(frac, off, r, up)) in discs.iter().enumerate() {
+            let leg = &legs[i % legs.len()];
+            let p = leg.path().pose_at(frac * leg.length_m());
+            let side = if up { 1.0 } else { -1.0 };
+            let c = p.position + p.direction().perp() * (side * (off + r));
+            specs.push(ThreatSpec::Circle { center_m: c.to_array(), radius_m: r });
+        }
+        let field = ThreatField::from_specs(&specs, 0.0).unwrap();
+        let clear = legs.iter().all(|l| l.path().primitives().iter().all(|p: &Primitive| !field.intersects(p)));
+        prop_assume!(clear);
+        let s = coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng_from_seed(seed)).unwrap();
+        check_schedule(&legs, &s, &field)?;
+        for u in &s.uavs {
+            prop_assert!(u.path.primitives().iter().all(|p| !field.intersects(p)));
+        }
+    }
+
+    #[test]
+    fn fixed_length_dubins_has_the_length_and_the_end_poses(
+        x in -3_000.0..3_000.0f64, y in -3_000.0..3_000.0f64, h0 in -3.2..3.2f64, h1 in -3.2..3.2f64,
+        radius in 100.0..800.0f64, extra_turns in 0.0..3.0f64, seed in any::<u64>(),
+    ) {
+        let start = Pose2::new(0.0, 0.0, h0);
+        let goal = Pose2::new(x, y, h1);
+        let shortest = sead_dubins::DubinsPath::shortest(start, goal, radius).unwrap().length_m();
+        let want = shortest + extra_turns * TAU * radius;
+        let field = ThreatField::new(vec![]);
+        let p = fixed_length_dubins(start, goal, radius, want, &field, &DetourParams::default(), &mut rng_from_seed(seed)).unwrap();
+        prop_assert!((p.path.length_m() - want).abs() < 1e-6, "{} vs {}", p.path.length_m(), want);
+        prop_assert!(p.path.start_pose().position.distance(start.position) < 1e-6);
+        prop_assert!(p.path.end_pose().position.distance(goal.position) < 1e-6);
+        prop_assert!(sead_geom::angle::angle_diff(p.path.end_pose().heading_rad, h1).abs() < 1e-6);
+        prop_assert!(p.path.min_turn_radius_m() >= radius * (1.0 - 1e-9));
+    }
+}
+
+#[test]
+fn sequential_offsets_are_met_exactly() {
+    let legs = paper::table8_legs().unwrap();
+    let offsets: Vec<f64> = (0..legs.len()).map(|i| 5.0 * i as f64).collect();
+    let mode = ArrivalMode::Sequential {
+        offsets_s: offsets.clone(),
+        reference_s: None,
+    };
+    let field = ThreatField::new(vec![]);
+    let s = coordinate(&legs, &mode, &field, &mut rng_from_seed(11)).unwrap();
+    for (u, o) in s.uavs.iter().zip(offsets) {
+        assert!((u.arrival_s - (s.reference_s + o)).abs() < 1e-6);
+    }
+}
