@@ -88,7 +88,7 @@ impl std::error::Error for Problem {
 pub struct ValidationErrors {
     /// The file (or other origin) the scenario came from.
     pub origin_name: String,
-    /// The problems, in file order of the fields checked.
+    /// The problems, in file order (by line and column).
     pub problems: Vec<Problem>,
 }
 

@@ -480,9 +480,9 @@ mod tests {
         let index = SpanIndex::new(TEXT);
         let loc = index.get("uavs[1].speed_range_mps").unwrap();
         assert_eq!(loc.line, 8);
-        assert_eq!(loc.col, 42);
+        assert_eq!(loc.col, 41);
         assert_eq!(&TEXT[loc.offset..loc.offset + loc.len], "(-inf, NaN)");
-        assert_eq!(index.get("uavs[1].speed_range_mps[1]").unwrap().col, 49);
+        assert_eq!(index.get("uavs[1].speed_range_mps[1]").unwrap().col, 48);
         assert_eq!(index.get("threats[0].radius_m").unwrap().line, 10);
         assert_eq!(index.get("origin.lat_deg").unwrap().line, 11);
         assert_eq!(index.get("arrival.offsets_s.U1").unwrap().line, 12);

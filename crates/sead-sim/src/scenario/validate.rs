@@ -225,10 +225,18 @@ impl Scenario {
         let built = build(self, &mut cx);
         match built {
             Some(valid) if cx.problems.is_empty() => Ok(valid),
-            _ => Err(ValidationErrors {
-                origin_name,
-                problems: cx.problems,
-            }),
+            _ => {
+                let mut problems = cx.problems;
+                // File order; problems without a location keep their order, last.
+                problems.sort_by_key(|p| {
+                    p.location
+                        .map_or((usize::MAX, usize::MAX), |l| (l.line, l.col))
+                });
+                Err(ValidationErrors {
+                    origin_name,
+                    problems,
+                })
+            }
         }
     }
 }
@@ -581,12 +589,13 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
     if s.targets.is_empty() {
         cx.push("targets".into(), ProblemKind::Empty { what: "target" });
     }
-    let known_uavs = s
-        .uavs
-        .iter()
-        .map(|u| u.uav_id.as_str())
-        .collect::<Vec<_>>()
-        .join(", ");
+    let mut known: Vec<&str> = Vec::with_capacity(s.uavs.len());
+    for u in &s.uavs {
+        if !known.contains(&u.uav_id.as_str()) {
+            known.push(&u.uav_id);
+        }
+    }
+    let known_uavs = known.join(", ");
     let mut target_by_id: HashMap<&str, usize> = HashMap::new();
     let mut targets = Vec::with_capacity(s.targets.len());
     for (t, target) in s.targets.iter().enumerate() {

@@ -1,0 +1,76 @@
+//! The `sead` binary.
+
+use std::process::{Command, Output};
+
+use crate::fixtures_dir;
+
+fn sead(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sead"))
+        .args(args)
+        .env("NO_COLOR", "1")
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn check_accepts_both_paper_fixtures_and_prints_a_summary() {
+    for (name, uavs) in [("paper-sead.ron", "8 UAVs"), ("paper-table3.ron", "1 UAVs")] {
+        let path = fixtures_dir().join("scenarios").join(name);
+        let out = sead(&["check", path.to_str().unwrap()]);
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(stdout.contains(uavs), "{stdout}");
+        assert!(stdout.contains("r_max m"), "{stdout}");
+        assert!(stdout.contains("threats:"), "{stdout}");
+        assert!(stdout.contains("planner: IbatsPpg"), "{stdout}");
+    }
+}
+
+#[test]
+fn check_of_a_missing_file_fails() {
+    let out = sead(&["check", "/nonexistent/scenario.ron"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot read"));
+}
+
+#[test]
+fn check_shows_a_source_snippet() {
+    let path = fixtures_dir().join("invalid/speed-range-reversed.ron");
+    let out = sead(&["check", path.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("speed_range_mps: (80.0, 60.0)"), "{stderr}");
+}
+
+#[test]
+fn schema_prints_json() {
+    let out = sead(&["schema"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v.get("properties").is_some());
+}
+
+#[test]
+fn plan_without_a_file_plans_the_embedded_paper_scenario() {
+    let out = sead(&["plan"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("paper-sead"), "{stdout}");
+    assert!(stdout.contains("U8"), "{stdout}");
+    assert!(stdout.contains("common arrival time"), "{stdout}");
+}
+
+#[test]
+fn plan_with_a_file_plans_that_file() {
+    let path = fixtures_dir().join("scenarios/paper-table3.ron");
+    let out = sead(&["plan", path.to_str().unwrap()]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("paper-table3"));
+}

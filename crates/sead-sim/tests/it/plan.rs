@@ -1,0 +1,42 @@
+//! The straight-line plan printed by `sead plan`.
+
+use sead_sim::plan::plan;
+use sead_sim::scenario::paper_sead;
+
+#[test]
+fn straight_line_plan_uses_eq19_windows() {
+    let v = paper_sead().unwrap().validate().unwrap();
+    let p = plan(&v);
+    assert_eq!(p.legs.len(), 8);
+    for (leg, u) in p.legs.iter().zip(v.uavs()) {
+        let d =
+            (u.goal.position.x - u.start.position.x).hypot(u.goal.position.y - u.start.position.y);
+        assert!((leg.distance_m - d).abs() < 1e-9);
+        assert!((leg.min_time_s - d / u.speed_max_mps).abs() < 1e-9);
+        assert!((leg.max_time_s - d / u.speed_min_mps).abs() < 1e-9);
+    }
+    let eta = p.legs.iter().map(|l| l.min_time_s).fold(0.0, f64::max);
+    assert_eq!(p.eta_s, eta);
+    // U4 is the slowest even on straight lines, as in the paper's Table 8.
+    let u4 = p.legs.iter().find(|l| l.uav_id == "U4").unwrap();
+    assert_eq!(u4.min_time_s, eta);
+    // And, as in Table 8, U1 and U3 cannot wait long enough by slowing down.
+    let slow: Vec<&str> = p
+        .legs
+        .iter()
+        .filter(|l| !p.speed_controllable().any(|s| s.uav_id == l.uav_id))
+        .map(|l| l.uav_id.as_str())
+        .collect();
+    assert_eq!(slow, ["U1", "U3"]);
+}
+
+#[test]
+fn plan_text_lists_every_uav_with_its_times() {
+    let v = paper_sead().unwrap().validate().unwrap();
+    let text = plan(&v).to_string();
+    for id in ["U1", "U2", "U3", "U4", "U5", "U6", "U7", "U8"] {
+        assert!(text.contains(&format!("  {id} ")), "{text}");
+    }
+    assert!(text.contains("T_min s"));
+    assert!(text.contains("common arrival time"));
+}
