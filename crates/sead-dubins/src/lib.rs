@@ -53,6 +53,7 @@ pub mod batch;
 mod chain;
 mod error;
 mod heading;
+pub mod paper;
 mod path;
 mod solve;
 mod word;

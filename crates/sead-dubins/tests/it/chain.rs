@@ -188,3 +188,37 @@ fn repeated_waypoint_gives_zero_length_leg() {
         3
     );
 }
+
+/// Sec. 3.2 chain, per leg (word, km) and total km, from this crate (the paper prints no
+/// numbers for it; every leg is cross-checked against `dubins_paths` above).
+const SEC32_LEGS_KM: [(Word, f64); 5] = [
+    (Word::RSL, 2.908593),
+    (Word::LSR, 4.340292),
+    (Word::RSL, 6.350655),
+    (Word::LSR, 8.088166),
+    (Word::LSR, 3.590096),
+];
+const SEC32_TOTAL_KM: f64 = 25.277802;
+
+#[test]
+fn sec32_chain_words_and_lengths_are_pinned() {
+    let (start, wps, goal) = sead_dubins::paper::sec32_chain();
+    assert_eq!(sec32().0, start);
+    let chain = DubinsChain::through(
+        start,
+        &wps,
+        goal,
+        sead_dubins::paper::RADIUS_M,
+        &PointAtNext,
+    )
+    .unwrap();
+    for (leg, (word, km)) in chain.legs().iter().zip(SEC32_LEGS_KM) {
+        assert_eq!(leg.word(), word);
+        assert!(
+            (leg.length_m() / 1000.0 - km).abs() < 1e-6,
+            "{word}: {}",
+            leg.length_m()
+        );
+    }
+    assert!((chain.length_m() / 1000.0 - SEC32_TOTAL_KM).abs() < 1e-6);
+}

@@ -4,7 +4,8 @@ use sead_dubins::{DubinsPath, Word};
 
 use crate::table2_query;
 
-/// Corrected Table 2, km, in `Word::ALL` order.
+/// Corrected Table 2, km, in `Word::ALL` order (NOTES.md), written out here so that the test
+/// does not trust the crate's own constant.
 const TABLE2_KM: [(Word, f64); 6] = [
     (Word::LSL, 5.70925),
     (Word::LSR, 3.19621),
@@ -13,6 +14,19 @@ const TABLE2_KM: [(Word, f64); 6] = [
     (Word::RLR, 4.89482),
     (Word::LRL, 3.63620),
 ];
+
+#[test]
+fn table2_paper_module_constants_agree() {
+    assert_eq!(sead_dubins::paper::TABLE2_CORRECT_KM, TABLE2_KM);
+    let (start, goal) = sead_dubins::paper::table2_query();
+    assert_eq!((start, goal, sead_dubins::paper::RADIUS_M), table2_query());
+    // The printed table differs from the correct one exactly in the RSR and LSL rows.
+    for (word, printed) in sead_dubins::paper::TABLE2_PRINTED_KM {
+        let correct = TABLE2_KM.iter().find(|(w, _)| *w == word).unwrap().1;
+        let misprinted = matches!(word, Word::RSR | Word::LSL);
+        assert_eq!((printed - correct).abs() > 1e-3, misprinted, "{word}");
+    }
+}
 
 #[test]
 fn table2_all_six_words_match_corrected_values() {
