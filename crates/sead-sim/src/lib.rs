@@ -33,3 +33,8 @@ pub mod scenario;
 pub mod summary;
 
 pub use error::{Problem, ProblemKind, ScenarioError, ValidationErrors};
+
+// The README's example is compiled and run as a doc test.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -8,6 +8,7 @@ mod fixtures;
 mod format;
 mod invalid;
 mod plan;
+mod props;
 
 use std::path::PathBuf;
 
