@@ -81,15 +81,15 @@ impl fmt::Display for Summary<'_> {
         writeln!(f, "{} UAVs:", s.uavs().len())?;
         writeln!(
             f,
-            "  {:<6} {:>17} {:>9} {:>10} {:>9} {:>8}  {:<18} {:<22}",
+            "  {:<6} {:>17} {:>11} {:>9} {:>9} {:>8}  {:<21} {:<21} target",
             "uav",
             "speed m/s",
-            "omega",
+            "omega rad/s",
             "r_min m",
             "r_max m",
-            "safety",
-            "start (x, y) hdg",
-            "goal (x, y) hdg"
+            "safety m",
+            "start (x, y) m, hdg",
+            "goal (x, y) m, hdg"
         )?;
         for u in s.uavs() {
             let start = format!(
@@ -106,7 +106,7 @@ impl fmt::Display for Summary<'_> {
             );
             writeln!(
                 f,
-                "  {:<6} {:>7.1} - {:>7.1} {:>9.5} {:>10.1} {:>9.1} {:>8.1}  {:<18} {:<22} -> {}",
+                "  {:<6} {:>7.1} - {:>7.1} {:>11.5} {:>9.1} {:>9.1} {:>8.1}  {:<21} {:<21} {}",
                 u.uav_id,
                 u.speed_min_mps,
                 u.speed_max_mps,
