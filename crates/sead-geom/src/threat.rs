@@ -318,7 +318,7 @@ impl Threat {
 
     /// `prim` has a point inside the open region (ATPS, paper Sec. 4.2, for segments; also
     /// arcs). A zero-length primitive intersects when its point is inside.
-    #[inline]
+    #[inline(always)]
     pub fn intersects(&self, prim: &Primitive) -> bool {
         match prim {
             Primitive::Segment(s) => self.segment_intersects(s),
@@ -346,11 +346,11 @@ impl Threat {
     }
 
     /// The closed segment has a point inside the open region.
-    #[inline]
+    #[inline(always)]
     pub fn segment_intersects(&self, seg: &Segment) -> bool {
         match &self.shape {
             Shape::Circle(c) => c.segment_intersects(seg),
-            Shape::Triangle(t) => t.view().segment_intersects(seg),
+            Shape::Triangle(t) => t.segment_intersects(seg),
             Shape::Ellipse(e) => e.segment_intersects(seg),
             Shape::Polygon(g) => g.view().segment_intersects(seg),
         }

@@ -42,6 +42,9 @@ pub(crate) struct Ellipse {
     outer_q: f64,
     outer_inv_a: f64,
     outer_inv_b: f64,
+    /// Rows of the map world -> frame where the base ellipse is the unit circle.
+    row_x: Vec2,
+    row_y: Vec2,
 }
 
 /// A point classified against the (inflated) ellipse, in the ellipse frame.
@@ -59,9 +62,12 @@ impl Ellipse {
     /// `a > b > 0`, `margin_m >= 0` (checked by the caller).
     pub(crate) fn new(center: Point2, azimuth_rad: f64, a: f64, b: f64, margin_m: f64) -> Self {
         let k = 1.0 + margin_m / b;
+        let axis = Vec2::from_angle(azimuth_rad);
         Self {
             center,
-            axis: Vec2::from_angle(azimuth_rad),
+            axis,
+            row_x: axis / a,
+            row_y: axis.perp() / b,
             a,
             b,
             margin_m,
@@ -184,17 +190,32 @@ impl Ellipse {
         fix_sign(c.sd - self.margin_m, c.inside)
     }
 
-    #[inline]
+    /// `p` in the frame where the base ellipse is the unit circle.
+    #[inline(always)]
+    fn unit_frame(&self, p: Point2) -> Point2 {
+        let v = p - self.center;
+        Point2::new(v.dot(self.row_x), v.dot(self.row_y))
+    }
+
+    #[inline(always)]
     pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
+        let hit = segment_hits_disc(
+            self.unit_frame(seg.start),
+            self.unit_frame(seg.end),
+            Point2::ORIGIN,
+            1.0,
+        );
+        if hit || self.margin_m == 0.0 {
+            return hit;
+        }
+        self.inflated_segment_intersects(seg)
+    }
+
+    /// The margin case of [`Self::segment_intersects`] when the base ellipse is missed.
+    fn inflated_segment_intersects(&self, seg: &Segment) -> bool {
+        let m = self.margin_m;
         let s = self.local(seg.start);
         let e = self.local(seg.end);
-        if segment_hits_disc(self.scaled(s), self.scaled(e), Point2::ORIGIN, 1.0) {
-            return true;
-        }
-        let m = self.margin_m;
-        if m == 0.0 {
-            return false;
-        }
         let so = Point2::new(s.x * self.outer_inv_a, s.y * self.outer_inv_b);
         let eo = Point2::new(e.x * self.outer_inv_a, e.y * self.outer_inv_b);
         segment_hits_disc(so, eo, Point2::ORIGIN, 1.0) && self.segment_distance_outside(s, e) < m

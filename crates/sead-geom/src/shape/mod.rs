@@ -78,25 +78,19 @@ pub(crate) fn line_disc_chord(s: Point2, d: Vec2, c: Point2, r2: f64) -> Option<
 
 /// The closed segment `s`-`e` meets the open disc of squared radius `r2` at `c`.
 ///
-/// Division-free: the start or end is inside, or the perpendicular foot lies strictly
-/// between them and is inside.
+/// Division-free and branch-free (random hit/miss patterns cost no mispredictions): the
+/// start or end is inside, or the perpendicular foot lies strictly between them and is
+/// inside (`ff - b^2 / a < r2  <=>  (ff - r2) a < b^2`).
 #[inline(always)]
 pub(crate) fn segment_hits_disc(s: Point2, e: Point2, c: Point2, r2: f64) -> bool {
-    let f = s - c;
-    let d = e - s;
-    let ff = f.length_squared();
-    if ff < r2 {
-        return true;
-    }
-    let g = e - c;
-    if g.length_squared() < r2 {
-        return true;
-    }
-    let a = d.length_squared();
-    let b = f.dot(d);
-    // Foot strictly inside (0 < t < 1) and perpendicular distance below r:
-    // ff - b^2 / a < r2  <=>  (ff - r2) a < b^2.
-    b < 0.0 && -b < a && (ff - r2) * a < b * b
+    let (fx, fy) = (s.x - c.x, s.y - c.y);
+    let (gx, gy) = (e.x - c.x, e.y - c.y);
+    let (dx, dy) = (e.x - s.x, e.y - s.y);
+    let ff = fx * fx + fy * fy;
+    let gg = gx * gx + gy * gy;
+    let a = dx * dx + dy * dy;
+    let b = fx * dx + fy * dy;
+    (ff < r2) | (gg < r2) | ((b < 0.0) & (-b < a) & ((ff - r2) * a < b * b))
 }
 
 /// Length of the parameter interval `(lo, hi)` inside `[0, 1]`.

@@ -80,6 +80,36 @@ impl Triangle {
     pub(crate) fn vertices(&self) -> &[Point2] {
         &self.verts
     }
+
+    /// Separating-axis test against the open base triangle, unrolled and branch-free.
+    #[inline(always)]
+    fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
+        let [n0, n1, n2] = self.normals;
+        let [d0, d1, d2] = self.offsets;
+        let g = |n: Vec2, d: f64, p: Point2| n.x * p.x + n.y * p.y - d;
+        let sep = ((g(n0, d0, s) >= 0.0) & (g(n0, d0, e) >= 0.0))
+            | ((g(n1, d1, s) >= 0.0) & (g(n1, d1, e) >= 0.0))
+            | ((g(n2, d2, s) >= 0.0) & (g(n2, d2, e) >= 0.0));
+        let dv = e - s;
+        let [v0, v1, v2] = self.verts;
+        let c0 = dv.cross(v0 - s);
+        let c1 = dv.cross(v1 - s);
+        let c2 = dv.cross(v2 - s);
+        let pos = (c0 > 0.0) | (c1 > 0.0) | (c2 > 0.0);
+        let neg = (c0 < 0.0) | (c1 < 0.0) | (c2 < 0.0);
+        let point = (dv.x == 0.0) & (dv.y == 0.0);
+        !sep & ((pos & neg) | point)
+    }
+
+    /// The closed segment meets the open (inflated) triangle.
+    #[inline(always)]
+    pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
+        if self.margin_m == 0.0 {
+            self.segment_hits_base(seg.start, seg.end)
+        } else {
+            self.view().segment_intersects(seg)
+        }
+    }
 }
 
 impl Polygon {
