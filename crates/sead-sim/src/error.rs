@@ -243,7 +243,7 @@ pub enum ProblemKind {
     },
     /// A start or rendezvous point lies inside a threat.
     #[error(
-        "{what} ({x_m} m, {y_m} m) lies inside threat {threat_index} ({threat_kind}){margin_note}"
+        "{what} ({x_m} m, {y_m} m) lies inside threats[{threat_index}] ({threat_kind}){margin_note}"
     )]
     InsideThreat {
         /// `start` or `rendezvous point`.
