@@ -19,8 +19,10 @@
 //! - **Loop radius r_max.** Eqs. (21)-(22) literally say loops at r_min and radius
 //!   `dD / (2 pi k_c)`, but Table 8 adds `2 pi r_max` (U3: 5.341 km = 2 pi 0.85 km); a loop at
 //!   r_max is flyable at every speed up to v_max, so loops are flown at r_max and the speed
-//!   is re-solved with Eq. (24). Only if that speed would exceed v_max is the literal Eq. (22)
-//!   radius used (at v_min, when it is at least v_min / omega), else a detour.
+//!   is re-solved with Eq. (24). If that speed would exceed v_max no loop radius works
+//!   (flyability, `r (omega T - 2 pi k) >= D`, only gets harder below r_max) and a detour is
+//!   used instead; if a detour of `dD < sigma` cannot be found (a path short compared with
+//!   r_max leaves no room), one loop at r_max is used when its speed fits.
 //! - **Loop geometry.** The loop circle is tangent to the path at the loop point (the loop
 //!   starts and ends at the path's pose there), in the path's turning sense on an arc, a
 //!   random sense on a segment; the whole circle is checked with

@@ -496,6 +496,11 @@ pub fn lengthen<R: Rng + ?Sized>(
 /// A Dubins path from `start` to `goal` at turn radius `radius_m` whose length is exactly
 /// `length_m` (beyond the paper): the shortest path, lengthened by [`lengthen`].
 ///
+/// Lengths of at least `shortest + 2 pi radius_m` always succeed (loops). Shorter extras
+/// use a detour, which needs room: for poses closer than about `4 radius_m` some lengths
+/// are not reachable by B1 -> B -> B2 (the added length jumps to about `2 pi radius_m`), and
+/// the answer is then [`RendezvousError::NoDetour`].
+///
 /// # Errors
 /// [`RendezvousError::ShorterThanShortest`], the Dubins errors, and those of [`lengthen`].
 ///

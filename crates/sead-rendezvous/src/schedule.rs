@@ -292,10 +292,11 @@ fn entry(
 /// - `arrival_s > T_max`: path control with `dD = arrival_s * v_min - D` (Sec. 5.2.1) and
 ///   `sigma = 4 pi r_max / 5`. If `dD >= sigma`: `k_c = ceil(dD / (2 pi r_max))` loops at
 ///   radius r_max (Table 8's reading of Eqs. 21-22; see the crate docs) and speed
-///   `(D + 2 pi k_c r_max) / arrival_s` (Eq. 24). Should that speed exceed v_max, the
-///   literal Eq. (22) radius `dD / (2 pi k_c)` at v_min is used when it is at least
-///   v_min / omega, else a detour. If `dD < sigma`: one detour of dD (Eq. 23) flown at v_min
-///   (speed re-solved from the exact added length).
+///   `(D + 2 pi k_c r_max) / arrival_s` (Eq. 24). Should that speed exceed v_max, no loop
+///   radius works (flyability `r (omega T - 2 pi k) >= D` only gets harder below r_max), so
+///   a detour is used. If `dD < sigma`: one detour of dD (Eq. 23) flown at v_min (speed
+///   re-solved from the exact added length); when no detour is found, one loop at r_max if
+///   its speed fits.
 ///
 /// # Errors
 /// [`RendezvousError::TooSlow`] when `arrival_s < T_min`, [`RendezvousError::NonFiniteTime`],
@@ -355,50 +356,58 @@ pub fn arrive_at<R: Rng + ?Sized>(
             l,
         ))
     };
-    if extra_m < leg.maneuver_threshold_m() {
-        return detour(rng);
-    }
-    // Eq. (21) with the loop radius r_max (Table 8), Eq. (24) for the speed.
-    let k = (extra_m / (TAU * r_max)).ceil().max(1.0);
-    let loops = u32::try_from(k as u64).unwrap_or(u32::MAX);
-    let speed_at_r_max = (d + TAU * r_max * f64::from(loops)) / arrival_s;
-    let radius_m = if speed_at_r_max <= leg.max_speed_mps() * (1.0 + TIME_REL_TOL) {
-        r_max
-    } else {
-        // Literal Eq. (22): the loops add exactly dD at v_min, flyable if r >= v_min / omega.
-        let r = extra_m / (TAU * f64::from(loops));
-        if r < leg.min_turn_radius_m() {
-            return detour(rng);
-        }
-        r
-    };
-    let l = insert_loops(leg.path(), loops, radius_m, field, params.loop_tries, rng)
-        .map_err(|e| name_uav(e, uav))?;
-    let PathChange::Loops {
-        loops,
-        at_m,
-        radius_m,
-        counter_clockwise,
-    } = l.change
-    else {
-        return Err(RendezvousError::NoManeuver {
-            uav_id: uav.to_owned(),
-            extra_m,
-            reason: "loop search returned no loop".to_owned(),
-        });
-    };
-    Ok(entry(
-        leg,
-        arrival_s,
-        |speed_mps| Maneuver::Circling {
+    let circling = |loops: u32, rng: &mut R| -> Result<UavSchedule, RendezvousError> {
+        let l = insert_loops(leg.path(), loops, r_max, field, params.loop_tries, rng)
+            .map_err(|e| name_uav(e, uav))?;
+        let PathChange::Loops {
             loops,
             at_m,
             radius_m,
             counter_clockwise,
-            speed_mps,
-        },
-        l,
-    ))
+        } = l.change
+        else {
+            return Err(RendezvousError::NoManeuver {
+                uav_id: uav.to_owned(),
+                extra_m,
+                reason: "loop search returned no loop".to_owned(),
+            });
+        };
+        Ok(entry(
+            leg,
+            arrival_s,
+            |speed_mps| Maneuver::Circling {
+                loops,
+                at_m,
+                radius_m,
+                counter_clockwise,
+                speed_mps,
+            },
+            l,
+        ))
+    };
+    // k loops at r_max are flyable iff the speed of Eq. (24) stays within v_max (then
+    // v <= omega r_max); a smaller radius never helps: r (omega T - 2 pi k) >= D is the
+    // flyability condition and it is increasing in r.
+    let loops_fit = |loops: u32| {
+        (d + TAU * r_max * f64::from(loops)) / arrival_s
+            <= leg.max_speed_mps() * (1.0 + TIME_REL_TOL)
+    };
+    if extra_m < leg.maneuver_threshold_m() {
+        // Eq. (23): one detour; one loop as a fallback when no detour exists (a path short
+        // compared with r_max leaves no room for a detour of that length).
+        return match detour(rng) {
+            Err(RendezvousError::NoDetour { .. }) if loops_fit(1) => circling(1, rng),
+            other => other,
+        };
+    }
+    // Eq. (21) with the loop radius r_max (Table 8), Eq. (24) for the speed.
+    let k = (extra_m / (TAU * r_max)).ceil().max(1.0);
+    let loops = u32::try_from(k as u64).unwrap_or(u32::MAX);
+    if loops_fit(loops) {
+        circling(loops, rng)
+    } else {
+        detour(rng)
+    }
 }
 
 fn detour_maneuver(change: &PathChange, speed_mps: f64) -> Maneuver {

@@ -140,7 +140,8 @@ fn no_loop_point_names_the_uav_and_the_budget() {
 
 #[test]
 fn no_detour_names_the_uav_and_counts_blocked_candidates() {
-    let l = leg("U1", 12_615.0, 50.0, 70.0, 0.0875);
+    // v_max 60 m/s: one loop at r_max would need 60.6 m/s, so no loop fallback either.
+    let l = leg("U1", 12_615.0, 50.0, 60.0, 0.0875);
     let mut params = RendezvousParams::default();
     params.detour.max_tries = 4;
     let err = arrive_at(

@@ -5,11 +5,15 @@ use core::f64::consts::TAU;
 use proptest::prelude::*;
 use sead_geom::{Pose2, Primitive, ThreatField, ThreatSpec};
 use sead_rendezvous::{
-    ArrivalMode, DetourParams, Leg, Maneuver, Schedule, coordinate, fixed_length_dubins, paper,
-    rng_from_seed,
+    ArrivalMode, DetourParams, Leg, Maneuver, RendezvousParams, Schedule, arrive_at, coordinate,
+    fixed_length_dubins, paper, rng_from_seed,
 };
 
 /// (length, v_min, v_max, omega) of a random UAV.
+///
+/// Paths are at least 6 r_max long: on a path short compared with its turn radius a Dubins
+/// detour of a given length may not exist (the length added by B1 -> B -> B2 jumps from
+/// tens of metres to about 2 pi r), and `NoDetour` is then the right answer.
 fn uav() -> impl Strategy<Value = (f64, f64, f64, f64)> {
     (
         3_000.0..30_000.0f64,
@@ -17,7 +21,9 @@ fn uav() -> impl Strategy<Value = (f64, f64, f64, f64)> {
         5.0..40.0f64,
         0.05..0.2f64,
     )
-        .prop_map(|(len, vmin, dv, omega)| (len, vmin, vmin + dv, omega))
+        .prop_map(|(len, vmin, dv, omega)| {
+            (len.max(6.0 * (vmin + dv) / omega), vmin, vmin + dv, omega)
+        })
 }
 
 fn legs_of(uavs: &[(f64, f64, f64, f64)]) -> Vec<Leg> {
@@ -95,15 +101,35 @@ fn check_schedule(legs: &[Leg], s: &Schedule, field: &ThreatField) -> Result<(),
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 
     #[test]
-    fn schedules_arrive_on_time_in_range_and_flyable(uavs in prop::collection::vec(uav(), 1..5), seed in any::<u64>()) {
-        let legs = legs_of(&uavs);
+    fn schedules_arrive_on_time_in_range_and_flyable(
+        uavs in prop::collection::vec(uav(), 1..5),
+        pacer_m in 10_000.0..60_000.0f64,
+        seed in any::<u64>(),
+    ) {
+        // A long, fast pacer UAV first sets a late ETA, so the others need loops or detours.
+        let mut all = vec![(pacer_m, 60.0, 80.0, 0.1)];
+        all.extend(uavs);
+        let legs = legs_of(&all);
         let field = ThreatField::new(vec![]);
         let s = coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng_from_seed(seed)).unwrap();
         let eta = legs.iter().map(Leg::min_time_s).fold(0.0, f64::max);
         prop_assert!((s.reference_s - eta).abs() < 1e-9);
+        check_schedule(&legs, &s, &field)?;
+    }
+
+    #[test]
+    fn every_uav_in_path_control_still_arrives_exactly(uav in uav(), late_s in 1.0..400.0f64, seed in any::<u64>()) {
+        // Arrival later than T_max: a loop or a detour is required.
+        let legs = legs_of(&[uav]);
+        let t = legs[0].max_time_s() + late_s;
+        let field = ThreatField::new(vec![]);
+        let u = arrive_at(&legs[0], t, &field, &RendezvousParams::default(), &mut rng_from_seed(seed)).unwrap();
+        let path_control = !matches!(u.maneuver, Maneuver::SpeedControl { .. });
+        prop_assert!(path_control, "{}", u.maneuver.name());
+        let s = Schedule { reference_s: t, uavs: vec![u] };
         check_schedule(&legs, &s, &field)?;
     }
 
@@ -135,11 +161,13 @@ proptest! {
 
     #[test]
     fn fixed_length_dubins_has_the_length_and_the_end_poses(
-        x in -3_000.0..3_000.0f64, y in -3_000.0..3_000.0f64, h0 in -3.2..3.2f64, h1 in -3.2..3.2f64,
+        far in 4.0..12.0f64, bearing in -3.2..3.2f64, h0 in -3.2..3.2f64, h1 in -3.2..3.2f64,
         radius in 100.0..800.0f64, extra_turns in 0.0..3.0f64, seed in any::<u64>(),
     ) {
+        // Goals at least 4 r away: closer configurations can have unattainable lengths
+        // (bounded-curvature paths between close poses), documented on fixed_length_dubins.
         let start = Pose2::new(0.0, 0.0, h0);
-        let goal = Pose2::new(x, y, h1);
+        let goal = Pose2::new(far * radius * bearing.cos(), far * radius * bearing.sin(), h1);
         let shortest = sead_dubins::DubinsPath::shortest(start, goal, radius).unwrap().length_m();
         let want = shortest + extra_turns * TAU * radius;
         let field = ThreatField::new(vec![]);
