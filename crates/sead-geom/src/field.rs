@@ -58,6 +58,14 @@ fn to_parry(bb: &Aabb) -> ParryAabb {
     )
 }
 
+/// Euclidean distance between two boxes (0 when they overlap), metres.
+#[inline]
+fn box_distance(a: &Aabb, b: &Aabb) -> f64 {
+    let dx = (a.min.x - b.max.x).max(b.min.x - a.max.x).max(0.0);
+    let dy = (a.min.y - b.max.y).max(b.min.y - a.max.y).max(0.0);
+    dx.hypot(dy)
+}
+
 impl ThreatField {
     /// A field over `threats` (each keeps its own margin).
     pub fn new(threats: Vec<Threat>) -> Self {
@@ -178,14 +186,32 @@ impl ThreatField {
 
     /// Minimum signed clearance of `p` over all threats (`f64::INFINITY` when empty).
     ///
-    /// Exact minimum: every threat is evaluated (no box can prune a distance query).
+    /// Exact minimum: a threat is evaluated unless the distance from `p` to its box already
+    /// exceeds the best clearance found (boxes bound the regions, so that never prunes the
+    /// answer).
     pub fn clearance_m(&self, p: Point2) -> f64 {
-        self.threats
-            .iter()
-            .map(|t| t.clearance_m(p))
-            .fold(f64::INFINITY, f64::min)
+        self.min_clearance(&Aabb::from_points(p, p), |t| t.clearance_m(p))
     }
 
+    /// The minimum of `clearance(threat)` over all threats, skipping threats whose box is
+    /// farther from `query` than the best value so far (a valid lower bound).
+    fn min_clearance(&self, query: &Aabb, clearance: impl Fn(&Threat) -> f64) -> f64 {
+        let mut best = f64::INFINITY;
+        // Overlapping boxes first: they hold every negative answer.
+        self.for_each_candidate(query, |i| {
+            best = best.min(clearance(&self.threats[i]));
+            ControlFlow::Continue(())
+        });
+        if best < 0.0 {
+            return best;
+        }
+        for (t, bb) in self.threats.iter().zip(&self.boxes) {
+            if box_distance(query, bb) < best {
+                best = best.min(clearance(t));
+            }
+        }
+        best
+    }
     /// `prim` enters some threat.
     pub fn intersects(&self, prim: &Primitive) -> bool {
         let q = prim.aabb();
@@ -227,22 +253,9 @@ impl ThreatField {
     /// Minimum signed clearance of `prim` over all threats, metres (`f64::INFINITY` when
     /// empty).
     ///
-    /// When `prim` enters a threat the answer is the deepest penetration among the
-    /// candidates of the broad phase; otherwise every threat is evaluated.
+    /// Exact minimum, pruned by box distances as in [`ThreatField::clearance_m`].
     pub fn primitive_clearance_m(&self, prim: &Primitive) -> f64 {
-        let q = prim.aabb();
-        let mut best = f64::INFINITY;
-        self.for_each_candidate(&q, |i| {
-            best = best.min(self.threats[i].primitive_clearance_m(prim));
-            ControlFlow::Continue(())
-        });
-        if best < 0.0 {
-            return best;
-        }
-        self.threats
-            .iter()
-            .map(|t| t.primitive_clearance_m(prim))
-            .fold(f64::INFINITY, f64::min)
+        self.min_clearance(&prim.aabb(), |t| t.primitive_clearance_m(prim))
     }
 
     /// Per-threat detail for every threat `prim` enters, in threat order.

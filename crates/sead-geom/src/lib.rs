@@ -3,11 +3,71 @@
 //! Geometry for UAV path planning against threat regions: points, poses, angle helpers,
 //! path primitives (segments and circular arcs), threat shapes (circle, equilateral
 //! triangle, rotated ellipse, convex polygon) and exact queries of primitives against them,
-//! one threat at a time or over a whole [`ThreatField`] with a broad phase.
+//! one threat at a time ([`Threat`]) or over a whole [`ThreatField`] with a broad phase.
+//! It implements the threat model of the paper (Sec. 2.3, Table 1) and replaces its
+//! availability tests ATPP (Sec. 4.1, points) and ATPS (Sec. 4.2, segments) by exact
+//! predicates, extended to arcs, safety margins, exposure lengths and clearances.
 //!
 //! Units: metres and radians, headings counter-clockwise from +x. This crate depends on no
-//! other sead crate; parry2d-f64 is an implementation detail and never appears in its API.
+//! other sead crate and knows nothing of Dubins words, swarms or schedules; parry2d-f64 is
+//! an implementation detail (the field's BVH) and never appears in its API.
+//!
+//! ## Semantics
+//!
+//! - A threat region is **open**: a point on the boundary is outside, a segment or arc that
+//!   only touches the boundary does not intersect.
+//! - A **margin** `m` inflates the region exactly: points closer than `m` to the base shape
+//!   (a rounded Minkowski sum for polygons, the offset curve for ellipses). Clearance with a
+//!   margin is the base shape's signed distance minus `m`, exact because the shapes are
+//!   convex.
+//! - `contains(p) == (clearance_m(p) < 0)` and
+//!   `intersects(prim) == (primitive_clearance_m(prim) < 0)`, always (the sign comes from
+//!   the predicate, the magnitude from the distance).
+//! - Points and segments are exact (closed forms, separating axes, Eberly's point-ellipse
+//!   distance, convex one-dimensional minimisation); arcs are exact against circles and
+//!   certified to [`ARC_TOLERANCE_M`] against the other shapes (see [`Threat`]).
+//! - Bad input (NaN, non-positive sizes, `axis_ratio <= 1`, bad polygons, negative
+//!   margins) is a [`GeomError`] from the checked constructors; queries never panic.
+//!
+//! The [`testing`] module is a reusable contract suite for these rules.
+//!
+//! ## Example
+//!
+//! ```
+//! use sead_geom::{Arc, Point2, Primitive, Segment, Threat, ThreatField, ThreatSpec};
+//!
+//! let specs = [
+//!     ThreatSpec::Circle { center_m: [0.0, 0.0], radius_m: 1000.0 },
+//!     ThreatSpec::Triangle { center_m: [5000.0, 0.0], side_m: 2000.0, azimuth_rad: 0.0 },
+//!     ThreatSpec::Ellipse {
+//!         center_m: [0.0, 5000.0],
+//!         semi_minor_m: 500.0,
+//!         axis_ratio: 3.0,
+//!         azimuth_rad: 0.0,
+//!     },
+//! ];
+//! let field = ThreatField::from_specs(&specs, 100.0)?; // 100 m safety margin
+//!
+//! // ATPP: a waypoint inside the inflated circle.
+//! assert!(field.contains(Point2::new(1050.0, 0.0)));
+//! assert_eq!(field.count_containing(Point2::new(2500.0, 2500.0)), 0);
+//!
+//! // ATPS: a leg through the circle's centre is inside it for 2 * 1100 m.
+//! let leg: Primitive = Segment::new(Point2::new(-2000.0, 0.0), Point2::new(2000.0, 0.0)).into();
+//! assert!((field.exposure_m(&leg) - 2200.0).abs() < 1e-9);
+//!
+//! // A turn that passes 400 m north of the ellipse's co-vertex (0, 5500) stays clear.
+//! let turn: Primitive = Arc::new(Point2::new(0.0, 7000.0), 1100.0, -2.0, 1.0).into();
+//! assert!(!field.intersects(&turn));
+//! let one = Threat::from_spec_with_margin(&specs[2], 100.0)?;
+//! assert!((one.primitive_clearance_m(&turn) - 300.0).abs() < 1e-6);
+//! # Ok::<(), sead_geom::GeomError>(())
+//! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
+
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
 
 pub mod angle;
 mod error;

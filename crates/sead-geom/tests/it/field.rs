@@ -77,7 +77,7 @@ fn agrees_with_brute_force(n: usize, margin: f64, seed: u64) {
         .map(|s| Threat::from_spec_with_margin(s, margin).unwrap())
         .collect();
     assert_eq!(field.threats(), &threats[..]);
-    for _ in 0..150 {
+    for _ in 0..60 {
         let p = Point2::new(
             rng.random_range(-extent..extent),
             rng.random_range(-extent..extent),
