@@ -459,3 +459,138 @@ impl Method for ImprovedBat {
         self.core.step(state, eval, progress, rng)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::functions::TestFunction;
+    use crate::rng_from_seed;
+    use crate::runner::Parallelism;
+
+    /// Replays one iteration's draws and checks Yang (2010) Eqs. (2)-(4): the velocity
+    /// gains `(x_i - x_*) f_i` and the position moves by the NEW velocity.
+    #[test]
+    fn bat_step_follows_yang_2010_equations() {
+        let problem = TestFunction::Sphere.problem(3).unwrap();
+        // r_0 = 1: never a local walk, so only Eqs. (2)-(4) act.
+        let bat = BatParams {
+            population: 4,
+            pulse_rate_initial: 1.0,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let mut eval = Evaluator::new(&problem, None, Parallelism::Sequential).unwrap();
+        let mut rng = rng_from_seed(3);
+        let mut s = bat.core.init(&mut eval, &mut rng).unwrap();
+        for iteration in 1..=3 {
+            let x_star = eval.best_x().to_vec();
+            let (x0, v0) = (s.x.clone(), s.v.clone());
+            let mut replay = rng.clone();
+            let progress = Progress {
+                iteration,
+                fraction: 0.0,
+            };
+            bat.core
+                .step(&mut s, &mut eval, progress, &mut rng)
+                .unwrap();
+            for i in 0..4 {
+                let beta: f64 = replay.random();
+                let f = 0.0 + 2.0 * beta;
+                let _pulse: f64 = replay.random();
+                let _accept: f64 = replay.random();
+                for d in 0..3 {
+                    let v = v0[i * 3 + d] + (x0[i * 3 + d] - x_star[d]) * f;
+                    assert_eq!(s.v[i * 3 + d], v);
+                    let x = (x0[i * 3 + d] + v).clamp(-100.0, 100.0);
+                    assert_eq!(s.candidate[i * 3 + d], x);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn improved_bat_velocity_is_inertia_weighted_attraction() {
+        let problem = TestFunction::Sphere.problem(2).unwrap();
+        let ibat = ImprovedBatParams {
+            population: 3,
+            pulse_rate_initial: 1.0,
+            max_velocity_fraction: 1.0,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let mut eval = Evaluator::new(&problem, None, Parallelism::Sequential).unwrap();
+        let mut rng = rng_from_seed(5);
+        let mut s = ibat.core.init(&mut eval, &mut rng).unwrap();
+        let x_star = eval.best_x().to_vec();
+        let (x0, v0) = (s.x.clone(), s.v.clone());
+        let mut replay = rng.clone();
+        let progress = Progress {
+            iteration: 1,
+            fraction: 0.5,
+        };
+        ibat.core
+            .step(&mut s, &mut eval, progress, &mut rng)
+            .unwrap();
+        let w = 0.9 + (0.4 - 0.9) * 0.5;
+        for i in 0..3 {
+            let beta: f64 = replay.random();
+            let f = 2.0 * beta;
+            let _pulse: f64 = replay.random();
+            let _accept: f64 = replay.random();
+            for d in 0..2 {
+                let v = (w * v0[i * 2 + d] + (x_star[d] - x0[i * 2 + d]) * f).clamp(-200.0, 200.0);
+                assert_eq!(s.v[i * 2 + d], v);
+                assert_eq!(
+                    s.candidate[i * 2 + d],
+                    (x0[i * 2 + d] + v).clamp(-100.0, 100.0)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn local_walk_stays_near_the_best_and_loudness_decays_on_acceptance() {
+        let problem = TestFunction::Sphere.problem(2).unwrap();
+        // r_0 = 0: always a local walk; A_0 = 1 > every draw: every improvement is accepted.
+        let bat = BatParams {
+            population: 8,
+            pulse_rate_initial: 0.0,
+            walk_scale: 0.01,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let mut eval = Evaluator::new(&problem, None, Parallelism::Sequential).unwrap();
+        let mut rng = rng_from_seed(8);
+        let mut s = bat.core.init(&mut eval, &mut rng).unwrap();
+        let x_star = eval.best_x().to_vec();
+        let before = s.cost.clone();
+        bat.core
+            .step(
+                &mut s,
+                &mut eval,
+                Progress {
+                    iteration: 1,
+                    fraction: 0.0,
+                },
+                &mut rng,
+            )
+            .unwrap();
+        for i in 0..8 {
+            for d in 0..2 {
+                // |eps| <= 1, mean loudness 1, width 200: within 2 of x_*.
+                assert!((s.candidate[i * 2 + d] - x_star[d]).abs() <= 2.0 + 1e-12);
+            }
+            if s.candidate_cost[i] < before[i] {
+                assert_eq!(s.loudness[i], 0.9);
+                assert_eq!(s.pulse_rate[i], 0.0);
+                assert_eq!(s.cost[i], s.candidate_cost[i]);
+            } else {
+                assert_eq!(s.loudness[i], 1.0);
+                assert_eq!(s.cost[i], before[i]);
+            }
+        }
+    }
+}

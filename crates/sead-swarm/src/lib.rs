@@ -20,6 +20,14 @@
 //! - parameters are validated once (`*Params::check()`), errors are typed
 //!   ([`SwarmError`]), nothing panics on user input.
 //!
+//! | Item | Paper | Source of the method |
+//! |---|---|---|
+//! | [`ImprovedPso`] | Sec. 4.3, Fig. 9 (IPSO in SI-PPG) | Shi & Eberhart 1998; Ratnaweera et al. 2004; Higashi & Iba 2003 |
+//! | [`ImprovedBat`] | Sec. 4.3, Fig. 9 (IBats in SI-PPG) | Yang 2010; Yilmaz & Kucuksille 2013/2015; Xie et al. 2013 |
+//! | [`Problem::feasible_individual`] | Sec. 4.3.1(ii), `floor(zeta N_P)` feasible individuals | - |
+//! | [`NelderMead`] | Sec. 5.2.3, Eqs. (27)-(32), `epsilon = 0.001` | Nelder & Mead 1965 |
+//! | [`Pso`], [`Bat`] | baselines | Kennedy & Eberhart 1995, Clerc & Kennedy 2002; Yang 2010 |
+//!
 //! ```
 //! use sead_swarm::{functions::TestFunction, minimize, ImprovedPsoParams, StopRules, rng_from_seed};
 //!

@@ -537,3 +537,103 @@ impl Method for ImprovedPso {
         self.core.step(state, eval, progress, rng)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::functions::TestFunction;
+    use crate::rng_from_seed;
+    use crate::runner::Parallelism;
+
+    /// Replays one iteration's draws and checks the velocity and position update.
+    #[test]
+    fn pso_step_follows_the_inertia_weight_update() {
+        let problem = TestFunction::Rastrigin.problem(3).unwrap();
+        let pso = PsoParams {
+            population: 5,
+            max_velocity_fraction: 1.0,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let mut eval = Evaluator::new(&problem, None, Parallelism::Sequential).unwrap();
+        let mut rng = rng_from_seed(1);
+        let mut s = pso.core.init(&mut eval, &mut rng).unwrap();
+        for iteration in 1..=3 {
+            let g = eval.best_x().to_vec();
+            let (x0, v0, p0) = (s.x.clone(), s.v.clone(), s.pbest.clone());
+            let mut replay = rng.clone();
+            let progress = Progress {
+                iteration,
+                fraction: 0.0,
+            };
+            pso.core
+                .step(&mut s, &mut eval, progress, &mut rng)
+                .unwrap();
+            for k in 0..15 {
+                let d = k % 3;
+                let r1: f64 = replay.random();
+                let r2: f64 = replay.random();
+                let v =
+                    0.7298 * v0[k] + 1.49618 * r1 * (p0[k] - x0[k]) + 1.49618 * r2 * (g[d] - x0[k]);
+                let v = v.clamp(-10.24, 10.24);
+                let x = x0[k] + v;
+                if (-5.12..=5.12).contains(&x) {
+                    assert_eq!((s.x[k], s.v[k]), (x, v));
+                } else {
+                    // Absorbing walls.
+                    assert_eq!((s.x[k], s.v[k]), (x.clamp(-5.12, 5.12), 0.0));
+                }
+            }
+            // Personal bests never get worse.
+            for i in 0..5 {
+                assert!(s.pbest_cost[i] <= s.cost[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn improved_pso_coefficients_follow_their_schedules() {
+        let ipso = ImprovedPsoParams::default().check().unwrap();
+        let at = |fraction| Progress {
+            iteration: 1,
+            fraction,
+        };
+        let c = &ipso.core;
+        assert_eq!(at(0.0).lerp(c.inertia[0], c.inertia[1]), 0.9);
+        assert!((at(1.0).lerp(c.inertia[0], c.inertia[1]) - 0.4).abs() < 1e-15);
+        assert_eq!(at(0.5).lerp(c.cognitive[0], c.cognitive[1]), 1.5);
+        assert_eq!(at(1.0).lerp(c.social[0], c.social[1]), 2.5);
+    }
+
+    #[test]
+    fn mutation_fires_after_stagnation_and_is_counted() {
+        // A flat cost never improves: every `stagnation_iterations` iterations,
+        // `mutation_trials` extra evaluations.
+        struct Flat([[f64; 2]; 3]);
+        impl Problem for Flat {
+            fn bounds(&self) -> &[[f64; 2]] {
+                &self.0
+            }
+            fn cost(&self, _x: &[f64]) -> f64 {
+                1.0
+            }
+        }
+        let ipso = ImprovedPsoParams {
+            population: 6,
+            stagnation_iterations: 2,
+            mutation_trials: 3,
+            ..Default::default()
+        }
+        .check()
+        .unwrap();
+        let r = crate::minimize(
+            &Flat([[0.0, 1.0]; 3]),
+            &ipso,
+            &crate::StopRules::iterations(10),
+            &mut rng_from_seed(0),
+        )
+        .unwrap();
+        assert_eq!(r.evaluations, 6 * 11 + 5 * 3);
+    }
+}
