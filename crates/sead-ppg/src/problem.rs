@@ -2,7 +2,7 @@
 
 use rand::Rng;
 use sead_dubins::DubinsPath;
-use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, ThreatField};
+use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, Threat, ThreatField, ThreatSpec};
 use sead_swarm::{Problem, SwarmRng};
 use serde::{Deserialize, Serialize};
 
@@ -75,6 +75,34 @@ pub struct WaypointProblem<'f> {
     objective: PathObjective,
     turn_radius_m: f64,
     init_attempts: usize,
+    /// Bounding circle (centre, radius + slack) of every threat, for a cheap segment
+    /// prefilter that never changes a count.
+    circles: Vec<(Point2, f64)>,
+}
+
+/// A circle containing the (inflated) threat region: centre and radius, metres, with a
+/// relative slack of 1e-9 so that rounding can never drop a hit.
+fn bounding_circle(t: &Threat) -> (Point2, f64) {
+    let m = t.margin_m();
+    let (c, r) = match t.spec() {
+        ThreatSpec::Circle { center_m, radius_m } => (Point2::from(*center_m), *radius_m),
+        ThreatSpec::Triangle {
+            center_m, side_m, ..
+        } => (Point2::from(*center_m), side_m / 3f64.sqrt()),
+        ThreatSpec::Ellipse {
+            center_m,
+            semi_minor_m,
+            axis_ratio,
+            ..
+        } => (Point2::from(*center_m), semi_minor_m * axis_ratio),
+        _ => {
+            let b = t.aabb();
+            let half = b.size() * 0.5;
+            return (b.min + half, half.length() * (1.0 + 1e-9) + 1e-9);
+        }
+    };
+    let r = r + m;
+    (c, r * (1.0 + 1e-9) + 1e-9)
 }
 
 /// Candidate points drawn per waypoint in one constructive attempt.
@@ -103,6 +131,7 @@ impl<'f> WaypointProblem<'f> {
             bounds.push([region.min.x, region.max.x]);
             bounds.push([region.min.y, region.max.y]);
         }
+        let circles = field.threats().iter().map(bounding_circle).collect();
         Self {
             field,
             start,
@@ -110,6 +139,7 @@ impl<'f> WaypointProblem<'f> {
             waypoint_count,
             region,
             bounds,
+            circles,
             penalty_delta,
             objective,
             turn_radius_m,
@@ -149,21 +179,20 @@ impl<'f> WaypointProblem<'f> {
         let delta = self.penalty_delta;
         let mut polyline_m = 0.0;
         for i in 0..=n {
-            polyline_m += self.point(x, i).distance(self.point(x, i + 1));
+            polyline_m += self
+                .point(x, i)
+                .distance_squared(self.point(x, i + 1))
+                .sqrt();
         }
         // Eq. (16): middle waypoints only; start and goal are checked by the planner.
         let waypoint_hits: usize = (1..=n)
-            .map(|i| self.field.count_containing(self.point(x, i)))
+            .map(|i| self.count_point_hits(self.point(x, i)))
             .sum();
         let j1 = delta * waypoint_hits as f64;
         // Eq. (18): J2 only when J1 = 0.
         let segment_hits = (waypoint_hits == 0).then(|| {
             (0..=n)
-                .map(|i| {
-                    let seg =
-                        Primitive::Segment(Segment::new(self.point(x, i), self.point(x, i + 1)));
-                    self.field.count_intersecting(&seg)
-                })
+                .map(|i| self.count_segment_hits(self.point(x, i), self.point(x, i + 1)))
                 .sum::<usize>()
         });
         let j2 = delta * segment_hits.unwrap_or(0) as f64;
@@ -196,6 +225,46 @@ impl<'f> WaypointProblem<'f> {
             j3,
             fitness: length_m + j1 + j2 + j3,
         }
+    }
+
+    /// Threats containing `p`: [`ThreatField::count_containing`], with every threat whose
+    /// bounding circle misses `p` skipped first (same count).
+    #[inline]
+    fn count_point_hits(&self, p: Point2) -> usize {
+        let threats = self.field.threats();
+        let mut n = 0;
+        for (k, &(c, r)) in self.circles.iter().enumerate() {
+            if (p - c).length_squared() < r * r {
+                n += usize::from(threats[k].contains(p));
+            }
+        }
+        n
+    }
+
+    /// Threats the segment `a`-`b` enters: [`ThreatField::count_intersecting`], with every
+    /// threat whose bounding circle the segment misses skipped first (same count).
+    #[inline]
+    fn count_segment_hits(&self, a: Point2, b: Point2) -> usize {
+        let ab = b - a;
+        let len2 = ab.length_squared();
+        let inv_len2 = if len2 > 0.0 { 1.0 / len2 } else { 0.0 };
+        let (lo_x, hi_x) = (a.x.min(b.x), a.x.max(b.x));
+        let (lo_y, hi_y) = (a.y.min(b.y), a.y.max(b.y));
+        let seg = Primitive::Segment(Segment::new(a, b));
+        let threats = self.field.threats();
+        let mut n = 0;
+        for (k, &(c, r)) in self.circles.iter().enumerate() {
+            if c.x + r < lo_x || c.x - r > hi_x || c.y + r < lo_y || c.y - r > hi_y {
+                continue;
+            }
+            let ac = c - a;
+            let t = (ac.dot(ab) * inv_len2).clamp(0.0, 1.0);
+            let d = ac - ab * t;
+            if d.length_squared() <= r * r {
+                n += usize::from(threats[k].intersects(&seg));
+            }
+        }
+        n
     }
 
     /// Dubins chain length and, when `count_hits`, its (piece, threat) intersections.
