@@ -1,4 +1,4 @@
-//! Parse and validate a scenario, then print its summary and straight-line plan.
+//! Parse and validate a scenario, then print its summary and threat-free plan.
 //!
 //! ```sh
 //! cargo run -p sead-sim --example check_scenario                 # the embedded paper scenario
@@ -17,10 +17,16 @@ fn main() -> ExitCode {
         None => scenario::parse_str(PAPER_SEAD_RON, PAPER_SEAD_NAME),
     };
     match parsed.and_then(|s| s.validate().map_err(ScenarioError::from)) {
-        Ok(valid) => {
-            print!("{}", plan(&valid));
-            ExitCode::SUCCESS
-        }
+        Ok(valid) => match plan(&valid) {
+            Ok(p) => {
+                print!("{p}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("planning failed: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Err(e) => {
             // Every problem on its own line: file:line:col: field.path: message
             eprintln!("{e}");

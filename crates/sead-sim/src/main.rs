@@ -66,8 +66,16 @@ mod sead_sim_cli {
                     Some(file) => load(&file)?,
                     None => validate_text(PAPER_SEAD_RON, PAPER_SEAD_NAME)?,
                 };
-                print!("{}", plan(&valid));
-                Ok(())
+                match plan(&valid) {
+                    Ok(p) => {
+                        print!("{p}");
+                        Ok(())
+                    }
+                    Err(e) => {
+                        eprintln!("{:?}", Report::msg(format!("planning failed: {e}")));
+                        Err(ExitCode::FAILURE)
+                    }
+                }
             }
         }
     }

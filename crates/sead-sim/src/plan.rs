@@ -1,49 +1,56 @@
 //! The mission plan of a checked scenario: what `sead plan` prints.
 //!
 //! Until the planning pipeline (sead-ppg, sead-dubins, sead-rendezvous) is wired in, the
-//! plan is the straight-line bound: per UAV the straight distance from start to rendezvous
-//! point and the flight-time window `[D / v_max, D / v_min]` over it (paper Eq. (19)), and
-//! the common arrival time those windows imply. Real paths are never shorter, so these
-//! times are lower bounds of the planned ones.
+//! plan is the threat-free bound: per UAV the straight distance from start to rendezvous
+//! point, the shortest Dubins path between the start pose and the goal pose (terminal attack
+//! heading) at `r_max = v_max / omega` ignoring threats, the flight-time window
+//! `[D / v_max, D / v_min]` over that Dubins length (paper Eq. (19)), and the common arrival
+//! time those windows imply. A planned path around the threats is never shorter than the
+//! threat-free Dubins path, so these lengths and times are lower bounds of the planned ones.
 
 use std::fmt;
+
+use sead_dubins::{DubinsError, DubinsPath};
 
 use crate::scenario::ValidScenario;
 use crate::summary::Summary;
 
-/// One UAV's straight-line leg: distance and flight-time window.
+/// One UAV's threat-free leg: distances and flight-time window.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
-pub struct StraightLeg {
+pub struct ThreatFreeLeg {
     /// The UAV.
     pub uav_id: String,
     /// Straight distance start -> rendezvous point, metres.
     pub distance_m: f64,
-    /// Flight time at v_max, seconds (`T_min`, paper Eq. (19)).
+    /// Length of the shortest Dubins path start pose -> goal pose at `r_max`, ignoring
+    /// threats, metres (paper Sec. 3; >= `distance_m`).
+    pub dubins_m: f64,
+    /// Flight time over `dubins_m` at v_max, seconds (`T_min`, paper Eq. (19)).
     pub min_time_s: f64,
-    /// Flight time at v_min, seconds (`T_max`).
+    /// Flight time over `dubins_m` at v_min, seconds (`T_max`).
     pub max_time_s: f64,
     /// Required arrival offset after the common time, seconds.
     pub arrival_offset_s: f64,
 }
 
-/// The straight-line plan of a scenario.
+/// The threat-free plan of a scenario.
 #[derive(Clone, Debug)]
 #[non_exhaustive]
-pub struct StraightLinePlan<'a> {
+pub struct ThreatFreePlan<'a> {
     /// The checked scenario.
     pub scenario: &'a ValidScenario,
     /// One leg per UAV, in scenario order.
-    pub legs: Vec<StraightLeg>,
-    /// The common arrival time if every path were straight: the largest
+    pub legs: Vec<ThreatFreeLeg>,
+    /// The common arrival time if every path were its threat-free Dubins path: the largest
     /// `T_min - offset` (paper Eq. (19)), seconds.
     pub eta_s: f64,
 }
 
-impl StraightLinePlan<'_> {
-    /// UAVs that could meet `eta_s` by speed control alone on their straight line (the
-    /// others would need path control: a detour or circling).
-    pub fn speed_controllable(&self) -> impl Iterator<Item = &StraightLeg> {
+impl ThreatFreePlan<'_> {
+    /// UAVs that could meet `eta_s` by speed control alone on their threat-free Dubins path
+    /// (the others would need path control: a detour or circling).
+    pub fn speed_controllable(&self) -> impl Iterator<Item = &ThreatFreeLeg> {
         self.legs.iter().filter(move |l| {
             let t = self.eta_s + l.arrival_offset_s;
             t >= l.min_time_s - 1e-9 && t <= l.max_time_s + 1e-9
@@ -51,54 +58,61 @@ impl StraightLinePlan<'_> {
     }
 }
 
-/// Plans `scenario`: for now the straight-line bound (see the module docs).
-pub fn plan(scenario: &ValidScenario) -> StraightLinePlan<'_> {
-    let legs: Vec<StraightLeg> = scenario
+/// Plans `scenario`: for now the threat-free bound (see the module docs).
+///
+/// # Errors
+/// A Dubins query error; none can occur for a validated scenario (finite poses, positive
+/// radii), but the error is passed on rather than hidden.
+pub fn plan(scenario: &ValidScenario) -> Result<ThreatFreePlan<'_>, DubinsError> {
+    let legs = scenario
         .uavs()
         .iter()
         .map(|u| {
             let d = u.straight_distance_m();
-            StraightLeg {
+            let dubins_m = DubinsPath::shortest(u.start, u.goal, u.r_max_m())?.length_m();
+            Ok(ThreatFreeLeg {
                 uav_id: u.uav_id.clone(),
                 distance_m: d,
-                min_time_s: u.min_flight_time_s(d),
-                max_time_s: u.max_flight_time_s(d),
+                dubins_m,
+                min_time_s: u.min_flight_time_s(dubins_m),
+                max_time_s: u.max_flight_time_s(dubins_m),
                 arrival_offset_s: u.arrival_offset_s,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<Vec<_>, DubinsError>>()?;
     let eta_s = legs
         .iter()
         .map(|l| l.min_time_s - l.arrival_offset_s)
         .fold(0.0, f64::max);
-    StraightLinePlan {
+    Ok(ThreatFreePlan {
         scenario,
         legs,
         eta_s,
-    }
+    })
 }
 
-impl fmt::Display for StraightLinePlan<'_> {
+impl fmt::Display for ThreatFreePlan<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", Summary(self.scenario))?;
         writeln!(f)?;
         writeln!(
             f,
-            "straight-line bound (paths around threats are longer; times are lower bounds):"
+            "threat-free bound (Dubins at r_max ignoring threats; planned paths are at least as long, times are lower bounds):"
         )?;
         writeln!(
             f,
-            "  {:<6} {:>12} {:>12} {:>12} {:>10} {:>8}",
-            "uav", "distance km", "T_min s", "T_max s", "offset s", "speed ok"
+            "  {:<6} {:>12} {:>10} {:>10} {:>10} {:>10} {:>9}",
+            "uav", "straight km", "dubins km", "T_min s", "T_max s", "offset s", "speed ok"
         )?;
         for l in &self.legs {
             let t = self.eta_s + l.arrival_offset_s;
             let ok = t >= l.min_time_s - 1e-9 && t <= l.max_time_s + 1e-9;
             writeln!(
                 f,
-                "  {:<6} {:>12.3} {:>12.1} {:>12.1} {:>10.1} {:>8}",
+                "  {:<6} {:>12.3} {:>10.3} {:>10.1} {:>10.1} {:>10.1} {:>9}",
                 l.uav_id,
                 l.distance_m / 1000.0,
+                l.dubins_m / 1000.0,
                 l.min_time_s,
                 l.max_time_s,
                 l.arrival_offset_s,

@@ -1,23 +1,32 @@
-//! The straight-line plan printed by `sead plan`.
+//! The threat-free plan printed by `sead plan`.
 
 use sead_sim::plan::plan;
 use sead_sim::scenario::paper_sead;
 
 #[test]
-fn straight_line_plan_uses_eq19_windows() {
+fn threat_free_plan_uses_eq19_windows_over_the_dubins_length() {
     let v = paper_sead().unwrap().validate().unwrap();
-    let p = plan(&v);
+    let p = plan(&v).unwrap();
     assert_eq!(p.legs.len(), 8);
     for (leg, u) in p.legs.iter().zip(v.uavs()) {
         let d =
             (u.goal.position.x - u.start.position.x).hypot(u.goal.position.y - u.start.position.y);
         assert!((leg.distance_m - d).abs() < 1e-9);
-        assert!((leg.min_time_s - d / u.speed_max_mps).abs() < 1e-9);
-        assert!((leg.max_time_s - d / u.speed_min_mps).abs() < 1e-9);
+        // A Dubins path is never shorter than the straight line, and is no longer than the
+        // straight line plus two full turns at r_max.
+        let r = u.r_max_m();
+        assert!(leg.dubins_m >= d - 1e-9, "{}", leg.uav_id);
+        assert!(
+            leg.dubins_m <= d + 4.0 * std::f64::consts::PI * r,
+            "{}",
+            leg.uav_id
+        );
+        assert!((leg.min_time_s - leg.dubins_m / u.speed_max_mps).abs() < 1e-9);
+        assert!((leg.max_time_s - leg.dubins_m / u.speed_min_mps).abs() < 1e-9);
     }
     let eta = p.legs.iter().map(|l| l.min_time_s).fold(0.0, f64::max);
     assert_eq!(p.eta_s, eta);
-    // U4 is the slowest even on straight lines, as in the paper's Table 8.
+    // U4 is the slowest even without threats, as in the paper's Table 8.
     let u4 = p.legs.iter().find(|l| l.uav_id == "U4").unwrap();
     assert_eq!(u4.min_time_s, eta);
     // And, as in Table 8, U1 and U3 cannot wait long enough by slowing down.
@@ -33,7 +42,7 @@ fn straight_line_plan_uses_eq19_windows() {
 #[test]
 fn plan_text_lists_every_uav_with_its_times() {
     let v = paper_sead().unwrap().validate().unwrap();
-    let text = plan(&v).to_string();
+    let text = plan(&v).unwrap().to_string();
     for id in ["U1", "U2", "U3", "U4", "U5", "U6", "U7", "U8"] {
         assert!(text.contains(&format!("  {id} ")), "{text}");
     }
