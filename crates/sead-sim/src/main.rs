@@ -129,8 +129,11 @@ mod sead_sim_cli {
             } else {
                 p.field_path.clone()
             };
-            let end = (loc.offset + loc.len.max(1)).min(text.len());
-            let start = loc.offset.min(end);
+            let start = floor_char_boundary(text, loc.offset);
+            let mut end = (start + loc.len.max(1)).min(text.len());
+            while !text.is_char_boundary(end) {
+                end += 1;
+            }
             let report = miette::miette!(
                 labels = vec![LabeledSpan::at(start..end, label)],
                 "{}",
@@ -139,5 +142,14 @@ mod sead_sim_cli {
             .with_source_code(NamedSource::new(name, text.to_owned()));
             eprintln!("{report:?}");
         }
+    }
+
+    /// The largest char boundary of `text` at or before `offset`.
+    fn floor_char_boundary(text: &str, offset: usize) -> usize {
+        let mut i = offset.min(text.len());
+        while !text.is_char_boundary(i) {
+            i -= 1;
+        }
+        i
     }
 }

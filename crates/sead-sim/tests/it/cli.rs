@@ -74,3 +74,19 @@ fn plan_with_a_file_plans_that_file() {
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("paper-table3"));
 }
+
+#[test]
+fn check_renders_errors_at_non_ascii_text_without_panicking() {
+    let path = std::env::temp_dir().join(format!("sead-non-ascii-{}.ron", std::process::id()));
+    std::fs::write(
+        &path,
+        "(\n    name: \"é\",\n    ärea: (min_m: (0.0, 0.0)),\n)\n",
+    )
+    .unwrap();
+    let out = sead(&["check", path.to_str().unwrap()]);
+    let _ = std::fs::remove_file(&path);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains(".ron:3:5:"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
