@@ -542,3 +542,159 @@ pub fn fixed_length_dubins<R: Rng + ?Sized>(
     let extra_m = (length_m - path.length_m()).max(0.0);
     lengthen(&path, extra_m, radius_m, field, params, 256, rng)
 }
+
+#[cfg(test)]
+mod tests {
+    use sead_geom::{Point2, Segment, ThreatSpec};
+
+    use super::*;
+
+    fn straight(len_m: f64) -> FlightPath {
+        FlightPath::new(vec![
+            Segment::new(Point2::new(0.0, 0.0), Point2::new(len_m, 0.0)).into(),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn loop_on_an_arc_follows_its_turning_sense_and_adds_2_pi_r() {
+        let arc = Arc::from_pose(Pose2::new(0.0, 0.0, 0.0), 500.0, false, 2000.0);
+        let path = FlightPath::new(vec![arc.into()]).unwrap();
+        let field = ThreatField::new(vec![]);
+        let l = insert_loops(&path, 2, 500.0, &field, 5, &mut crate::rng_from_seed(4)).unwrap();
+        let PathChange::Loops {
+            counter_clockwise, ..
+        } = l.change
+        else {
+            panic!("no loop");
+        };
+        assert!(!counter_clockwise);
+        assert!((l.added_m(&path) - 2.0 * TAU * 500.0).abs() < 1e-9);
+        assert!(
+            l.path
+                .end_pose()
+                .position
+                .distance(path.end_pose().position)
+                < 1e-9
+        );
+    }
+
+    /// Two 5 m discs touch every loop circle of radius 1 km of a 100 m path, but lie between
+    /// the 36 points a sampled check at 10 degree steps would test.
+    #[test]
+    fn loop_check_is_exact_not_sampled() {
+        let path = straight(100.0);
+        let specs = [
+            ThreatSpec::Circle {
+                center_m: [50.0, 2000.0],
+                radius_m: 5.0,
+            },
+            ThreatSpec::Circle {
+                center_m: [50.0, -2000.0],
+                radius_m: 5.0,
+            },
+        ];
+        let field = ThreatField::from_specs(&specs, 0.0).unwrap();
+        let mut rng = crate::rng_from_seed(1);
+        let err = insert_loops(&path, 1, 1000.0, &field, 20, &mut rng).unwrap_err();
+        assert!(matches!(
+            err,
+            RendezvousError::NoLoopPoint { tries: 20, .. }
+        ));
+        // A 36-point sample of one such circle sees nothing.
+        let circle = Arc::from_pose(Pose2::new(10.0, 0.0, 0.0), 1000.0, true, TAU * 1000.0);
+        assert!(
+            (0..36).all(|i| !field.contains(circle.point_at(TAU * 1000.0 * f64::from(i) / 36.0)))
+        );
+    }
+
+    #[test]
+    fn lengthen_uses_loops_no_tighter_than_r_for_long_extras() {
+        let path = straight(5000.0);
+        let field = ThreatField::new(vec![]);
+        let extra = 2.5 * TAU * 300.0;
+        let l = lengthen(
+            &path,
+            extra,
+            300.0,
+            &field,
+            &DetourParams::default(),
+            10,
+            &mut crate::rng_from_seed(2),
+        )
+        .unwrap();
+        let PathChange::Loops {
+            loops, radius_m, ..
+        } = l.change
+        else {
+            panic!("expected loops");
+        };
+        assert_eq!(loops, 2);
+        assert!(radius_m >= 300.0);
+        assert!((l.added_m(&path) - extra).abs() < 1e-9);
+    }
+
+    #[test]
+    fn detour_polish_hits_the_length_far_below_the_simplex_tolerance() {
+        let path = straight(6000.0);
+        let field = ThreatField::new(vec![]);
+        let params = DetourParams {
+            nm_tolerance: 10.0, // a loose simplex: the polish does the rest
+            ..DetourParams::default()
+        };
+        let l = insert_detour(
+            &path,
+            350.0,
+            400.0,
+            &field,
+            &params,
+            &mut crate::rng_from_seed(5),
+        )
+        .unwrap();
+        assert!(
+            (l.added_m(&path) - 350.0).abs() < 1e-8,
+            "{}",
+            l.added_m(&path) - 350.0
+        );
+    }
+
+    #[test]
+    fn bad_requests_are_typed_errors() {
+        let path = straight(100.0);
+        let field = ThreatField::new(vec![]);
+        let mut rng = crate::rng_from_seed(1);
+        assert!(matches!(
+            insert_loops(&path, 0, 10.0, &field, 5, &mut rng),
+            Err(RendezvousError::BadLoop { .. })
+        ));
+        assert!(matches!(
+            insert_detour(
+                &path,
+                -1.0,
+                10.0,
+                &field,
+                &DetourParams::default(),
+                &mut rng
+            ),
+            Err(RendezvousError::BadLength { .. })
+        ));
+        assert!(matches!(
+            loops_at(&path, 200.0, 1, 10.0, true),
+            Err(RendezvousError::OutsidePath { .. })
+        ));
+        let start = Pose2::new(0.0, 0.0, 0.0);
+        let goal = Pose2::new(1000.0, 0.0, 0.0);
+        assert!(matches!(
+            fixed_length_dubins(
+                start,
+                goal,
+                100.0,
+                900.0,
+                &field,
+                &DetourParams::default(),
+                &mut rng
+            ),
+            Err(RendezvousError::ShorterThanShortest { .. })
+        ));
+    }
+}
