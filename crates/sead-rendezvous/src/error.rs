@@ -31,6 +31,15 @@ pub enum RendezvousError {
         /// Absolute heading difference at the joint, radians.
         heading_jump_rad: f64,
     },
+    /// A leg's path is invalid (empty, non-finite or discontinuous); `source` says how.
+    #[error("UAV {uav_id}: invalid path: {source}")]
+    InvalidLegPath {
+        /// The UAV.
+        uav_id: String,
+        /// The path error.
+        #[source]
+        source: Box<RendezvousError>,
+    },
     /// A speed range is not `0 < v_min <= v_max < inf`.
     #[error(
         "UAV {uav_id}: speed range must satisfy 0 < v_min <= v_max, got [{min_speed_mps}, {max_speed_mps}] m/s"

@@ -37,8 +37,8 @@ impl Leg {
     /// and a turn rate `turn_rate_radps` (omega, rad/s).
     ///
     /// # Errors
-    /// [`RendezvousError::BadSpeedRange`], [`RendezvousError::BadTurnRate`], the path errors of
-    /// [`FlightPath::new`], and [`RendezvousError::ArcTooTight`] when an arc is tighter than
+    /// [`RendezvousError::BadSpeedRange`], [`RendezvousError::BadTurnRate`],
+    /// [`RendezvousError::InvalidLegPath`] wrapping the errors of [`FlightPath::new`], and [`RendezvousError::ArcTooTight`] when an arc is tighter than
     /// `v_max / omega`.
     pub fn new(
         uav_id: impl Into<String>,
@@ -47,7 +47,11 @@ impl Leg {
         max_speed_mps: f64,
         turn_rate_radps: f64,
     ) -> Result<Self, RendezvousError> {
-        let path = FlightPath::new(primitives)?;
+        let uav_id = uav_id.into();
+        let path = FlightPath::new(primitives).map_err(|e| RendezvousError::InvalidLegPath {
+            uav_id: uav_id.clone(),
+            source: Box::new(e),
+        })?;
         Self::from_path(uav_id, path, min_speed_mps, max_speed_mps, turn_rate_radps)
     }
 
@@ -221,6 +225,19 @@ mod tests {
         );
         assert!(Leg::new("U9", seg(), 0.0, 60.0, 0.1).is_err());
         assert!(Leg::new("U9", seg(), f64::NAN, 60.0, 0.1).is_err());
+    }
+
+    #[test]
+    fn empty_path_names_the_uav() {
+        let err = Leg::new("U5", vec![], 50.0, 60.0, 0.1).unwrap_err();
+        assert_eq!(
+            err,
+            RendezvousError::InvalidLegPath {
+                uav_id: "U5".into(),
+                source: Box::new(RendezvousError::EmptyPath)
+            }
+        );
+        assert!(err.to_string().starts_with("UAV U5"));
     }
 
     #[test]
