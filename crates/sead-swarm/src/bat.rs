@@ -461,6 +461,7 @@ impl Method for ImprovedBat {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index-based replays read like the equations
 mod tests {
     use super::*;
     use crate::functions::TestFunction;

@@ -539,6 +539,7 @@ impl Method for ImprovedPso {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // index-based replays read like the equations
 mod tests {
     use super::*;
     use crate::functions::TestFunction;
