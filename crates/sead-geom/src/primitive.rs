@@ -199,21 +199,31 @@ impl Arc {
     }
 
     /// Bounding box (exact: end points plus the axis extremes the arc passes).
+    ///
+    /// A non-finite arc gives a box with NaN corners (which intersects nothing).
     pub fn aabb(&self) -> Aabb {
         let mut bb = Aabb::from_points(self.start_point(), self.end_point());
-        if self.sweep_rad.abs() >= core::f64::consts::TAU {
+        let width = self.sweep_rad.abs();
+        if !(width.is_finite() && self.start_angle_rad.is_finite() && self.radius_m.is_finite()) {
+            let nan = Point2::new(f64::NAN, f64::NAN);
+            return Aabb { min: nan, max: nan };
+        }
+        if width >= core::f64::consts::TAU {
             return Aabb::from_center_half_extents(self.center, self.radius_m, self.radius_m);
         }
-        let (lo, hi) = if self.sweep_rad >= 0.0 {
-            (self.start_angle_rad, self.start_angle_rad + self.sweep_rad)
-        } else {
-            (self.start_angle_rad + self.sweep_rad, self.start_angle_rad)
-        };
-        // Axis extremes are at multiples of pi/2.
-        let mut k = (lo / FRAC_PI_2).ceil();
-        while k * FRAC_PI_2 <= hi {
-            bb = bb.including(self.point_at_angle(k * FRAC_PI_2));
-            k += 1.0;
+        let lo = crate::angle::wrap_to_2pi(
+            self.start_angle_rad
+                .min(self.start_angle_rad + self.sweep_rad),
+        );
+        let hi = lo + width;
+        // Axis extremes are at multiples of pi/2; at most five lie in [lo, hi].
+        let k = (lo / FRAC_PI_2).ceil();
+        for i in 0..5 {
+            let a = (k + i as f64) * FRAC_PI_2;
+            if a > hi {
+                break;
+            }
+            bb = bb.including(self.point_at_angle(a));
         }
         bb
     }

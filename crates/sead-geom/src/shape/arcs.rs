@@ -18,6 +18,12 @@ pub(crate) const ARC_TOL_M: f64 = 1e-9;
 /// Recursion depth cap (2^-64 of any arc is far below `ARC_TOL_M` for every real length).
 const MAX_DEPTH: u32 = 64;
 
+/// Most samples one query may take. Regular input needs a few hundred per boundary
+/// crossing; the budget only bounds the time of pathological input (a clearance that is
+/// constant over a long stretch), whose answer is then resolved to the sub-arc length
+/// reached instead of `ARC_TOL_M`.
+const MAX_SAMPLES: u32 = 1 << 16;
+
 /// An arc parametrised by arc length.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct ArcGeom {
@@ -106,23 +112,33 @@ pub(crate) fn exposure(shape: &impl ArcClearance, arc: &ArcGeom) -> f64 {
     if !(arc.length_m > 0.0) {
         return 0.0;
     }
-    exposure_rec(shape, arc, 0.0, arc.length_m, 0)
+    let mut budget = MAX_SAMPLES;
+    exposure_rec(shape, arc, 0.0, arc.length_m, 0, &mut budget)
 }
 
-fn exposure_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32) -> f64 {
+fn exposure_rec(
+    shape: &impl ArcClearance,
+    arc: &ArcGeom,
+    s0: f64,
+    s1: f64,
+    depth: u32,
+    budget: &mut u32,
+) -> f64 {
     let w = 0.5 * (s1 - s0);
     let mid = s0 + w;
     let smp = shape.sample(arc, mid, w);
-    if smp.lower >= 0.0 {
+    *budget = budget.saturating_sub(1);
+    if smp.lower >= 0.0 || smp.value.is_nan() {
         return 0.0;
     }
     if smp.upper < 0.0 {
         return s1 - s0;
     }
-    if 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+    if !(2.0 * w > ARC_TOL_M) || depth >= MAX_DEPTH || *budget == 0 {
         return if smp.value < 0.0 { s1 - s0 } else { 0.0 };
     }
-    exposure_rec(shape, arc, s0, mid, depth + 1) + exposure_rec(shape, arc, mid, s1, depth + 1)
+    exposure_rec(shape, arc, s0, mid, depth + 1, budget)
+        + exposure_rec(shape, arc, mid, s1, depth + 1, budget)
 }
 
 /// Some point of `arc` lies inside the shape.
@@ -130,43 +146,73 @@ pub(crate) fn intersects(shape: &impl ArcClearance, arc: &ArcGeom) -> bool {
     if !(arc.length_m > 0.0) {
         return shape.sample(arc, 0.0, 0.0).value < 0.0;
     }
-    intersects_rec(shape, arc, 0.0, arc.length_m, 0)
+    let mut budget = MAX_SAMPLES;
+    intersects_rec(shape, arc, 0.0, arc.length_m, 0, &mut budget)
 }
 
-fn intersects_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32) -> bool {
+fn intersects_rec(
+    shape: &impl ArcClearance,
+    arc: &ArcGeom,
+    s0: f64,
+    s1: f64,
+    depth: u32,
+    budget: &mut u32,
+) -> bool {
     let w = 0.5 * (s1 - s0);
     let mid = s0 + w;
     let smp = shape.sample(arc, mid, w);
+    *budget = budget.saturating_sub(1);
     if smp.value < 0.0 || smp.upper < 0.0 {
         return true;
     }
-    if smp.lower >= 0.0 || 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+    if smp.lower >= 0.0
+        || !(2.0 * w > ARC_TOL_M)
+        || depth >= MAX_DEPTH
+        || smp.value.is_nan()
+        || *budget == 0
+    {
         return false;
     }
-    intersects_rec(shape, arc, s0, mid, depth + 1) || intersects_rec(shape, arc, mid, s1, depth + 1)
+    intersects_rec(shape, arc, s0, mid, depth + 1, budget)
+        || intersects_rec(shape, arc, mid, s1, depth + 1, budget)
 }
 
 /// Minimum of the signed clearance along `arc`, to within [`ARC_TOL_M`] (branch and bound).
 pub(crate) fn min_clearance(shape: &impl ArcClearance, arc: &ArcGeom) -> f64 {
     let mut best = shape.sample(arc, 0.0, 0.0).value;
-    if !(arc.length_m > 0.0) {
+    if !(arc.length_m > 0.0) || best.is_nan() {
         return best;
     }
     best = best.min(shape.sample(arc, arc.length_m, 0.0).value);
-    min_rec(shape, arc, 0.0, arc.length_m, 0, &mut best);
+    let mut budget = MAX_SAMPLES;
+    min_rec(shape, arc, 0.0, arc.length_m, 0, &mut best, &mut budget);
     best
 }
 
-fn min_rec(shape: &impl ArcClearance, arc: &ArcGeom, s0: f64, s1: f64, depth: u32, best: &mut f64) {
+fn min_rec(
+    shape: &impl ArcClearance,
+    arc: &ArcGeom,
+    s0: f64,
+    s1: f64,
+    depth: u32,
+    best: &mut f64,
+    budget: &mut u32,
+) {
     let w = 0.5 * (s1 - s0);
     let mid = s0 + w;
     let smp = shape.sample(arc, mid, w);
+    *budget = budget.saturating_sub(1);
     if smp.value < *best {
         *best = smp.value;
     }
-    if smp.lower >= *best - ARC_TOL_M || 2.0 * w <= ARC_TOL_M || depth >= MAX_DEPTH {
+    if smp.lower >= *best - ARC_TOL_M
+        || !(2.0 * w > ARC_TOL_M)
+        || depth >= MAX_DEPTH
+        || smp.value.is_nan()
+        || *budget == 0
+    {
         return;
     }
-    min_rec(shape, arc, s0, mid, depth + 1, best);
-    min_rec(shape, arc, mid, s1, depth + 1, best);
+    min_rec(shape, arc, s0, mid, depth + 1, best, budget);
+    min_rec(shape, arc, mid, s1, depth + 1, best, budget);
 }

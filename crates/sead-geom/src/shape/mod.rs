@@ -17,10 +17,12 @@ pub(crate) const TINY: f64 = f64::MIN_POSITIVE;
 /// `value` with its sign forced to agree with `inside` (negative inside, >= 0 outside).
 ///
 /// The magnitude is only changed when the two disagree, which happens within a few
-/// units in the last place of the boundary.
+/// units in the last place of the boundary. NaN (from non-finite input) stays NaN.
 #[inline(always)]
 pub(crate) fn fix_sign(value: f64, inside: bool) -> f64 {
-    if inside {
+    if value.is_nan() {
+        value
+    } else if inside {
         if value < 0.0 { value } else { -TINY }
     } else if value >= 0.0 {
         value

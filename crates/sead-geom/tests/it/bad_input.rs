@@ -183,3 +183,46 @@ fn errors_carry_readable_messages() {
     let e = Threat::from_spec(&circle(0.0, -2.0)).unwrap_err();
     assert_eq!(e.to_string(), "radius_m must be positive, got -2 m");
 }
+
+#[test]
+fn non_finite_primitives_neither_panic_nor_hang() {
+    use sead_geom::{Arc, Point2, Primitive, Segment};
+    let specs = [
+        circle(0.0, 1.0),
+        ellipse(1.0, 3.0),
+        polygon(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]),
+        ThreatSpec::Triangle {
+            center_m: [0.0, 0.0],
+            side_m: 1.0,
+            azimuth_rad: 0.0,
+        },
+    ];
+    let prims: Vec<Primitive> = vec![
+        Segment::new(Point2::new(f64::NAN, 0.0), Point2::new(1.0, 1.0)).into(),
+        Segment::new(Point2::new(0.0, 0.0), Point2::new(f64::INFINITY, 1.0)).into(),
+        Arc::new(Point2::new(f64::NAN, 0.0), 1.0, 0.0, 1.0).into(),
+        Arc::new(Point2::new(0.0, 0.0), f64::NAN, 0.0, 1.0).into(),
+        Arc::new(Point2::new(0.0, 0.0), 1.0, f64::INFINITY, 1.0).into(),
+        Arc::new(Point2::new(0.0, 0.0), 1.0, 0.0, f64::NAN).into(),
+    ];
+    for spec in &specs {
+        for margin in [0.0, 0.5] {
+            let t = Threat::from_spec(spec)
+                .unwrap()
+                .with_margin(margin)
+                .unwrap();
+            for prim in &prims {
+                // Any answer will do; it must come back.
+                let _ = (
+                    t.intersects(prim),
+                    t.exposure_m(prim),
+                    t.primitive_clearance_m(prim),
+                );
+            }
+            let _ = (
+                t.contains(Point2::new(f64::NAN, 0.0)),
+                t.clearance_m(Point2::new(0.0, f64::NAN)),
+            );
+        }
+    }
+}
