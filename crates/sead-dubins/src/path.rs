@@ -143,7 +143,9 @@ impl DubinsPath {
     }
 
     /// Length of the shortest path in metres, without building it: the fast path for
-    /// fitness evaluations. Equal (bit for bit) to `shortest(..)?.length_m()`.
+    /// fitness evaluations. Equal to `shortest(..)?.length_m()` to rounding (1e-12
+    /// relative); LSL and RSR are evaluated without inverse trigonometry and the other words
+    /// only when a lower bound of their length beats the best so far.
     ///
     /// # Errors
     /// As [`DubinsPath::with_word`].
@@ -161,7 +163,8 @@ impl DubinsPath {
         Self::shortest_word_and_length(start, goal, radius_m).map(|(_, len)| len)
     }
 
-    /// The word of the shortest path and its length in metres, without building the path.
+    /// The word of the shortest path and its length in metres, without building the path
+    /// (see [`DubinsPath::shortest_length_m`]).
     ///
     /// # Errors
     /// As [`DubinsPath::with_word`].

@@ -46,6 +46,20 @@ fn snap(turn_rad: f64) -> f64 {
     }
 }
 
+/// Euclidean length by `sqrt(x^2 + y^2)`: faster than `hypot`, and safe here because
+/// [`Query::new`] rejects distances whose square overflows.
+#[inline]
+fn norm(v: Vec2) -> f64 {
+    v.length_squared().sqrt()
+}
+
+/// `v` scaled to unit length, `None` for the zero vector.
+#[inline]
+fn unit(v: Vec2) -> Option<Vec2> {
+    let n = norm(v);
+    (n > 0.0).then(|| v / n)
+}
+
 /// Signed angle from unit vector `a` to unit vector `b`, in `(-pi, pi]`.
 #[inline]
 fn signed_angle(a: Vec2, b: Vec2) -> f64 {
@@ -59,6 +73,8 @@ pub(crate) struct Query {
     pub r: f64,
     /// Unit heading at the start.
     h0: Vec2,
+    /// Unit heading at the goal.
+    h1: Vec2,
     /// Goal position relative to the start, metres.
     d: Vec2,
     /// Left-circle centres of start and goal, relative to the start position.
@@ -155,6 +171,7 @@ impl Query {
         Ok(Self {
             r,
             h0,
+            h1,
             d,
             cl0: n0,
             cl1: d + n1,
@@ -188,7 +205,7 @@ impl Query {
     #[inline]
     fn outer(&self, s: f64, c0: Vec2, c1: Vec2) -> Params {
         let v = c1 - c0;
-        let dist = v.length();
+        let dist = norm(v);
         let w = self.w(s);
         if dist <= CONCENTRIC_EPS * self.r {
             // Goal on the start's turning circle, heading along it: one arc.
@@ -221,7 +238,7 @@ impl Query {
         let straight = straight_sq.max(0.0).sqrt();
         // Direction of the tangent: v = l u - s0 2 r perp(u), solved for u.
         let dir = v * straight + v.perp() * (s0 * 2.0 * self.r);
-        let u = dir.normalized()?;
+        let u = unit(dir)?;
         let first = snap(wrap_2pi(s0 * signed_angle(self.h0, u)));
         // The last turn is the other way: s1 = -s0, so s1 (th1 - psi) = w(-s0) + first.
         let last = snap(wrap_2pi(self.w(-s0) + first));
@@ -252,7 +269,7 @@ impl Query {
         let half_chord = (4.0 * r * r - 0.25 * dist_sq).max(0.0).sqrt();
         // The middle circle lies to the left of c0 -> c1 for LRL, to the right for RLR.
         let cm = c0 + v * 0.5 + v_unit.perp() * (s * half_chord);
-        let to_mid = (cm - c0).normalized()?;
+        let to_mid = unit(cm - c0)?;
         let h_t1 = to_mid.perp() * s;
         let first = snap(wrap_2pi(s * signed_angle(self.h0, h_t1)));
         let middle = TAU - 2.0 * (dist / (4.0 * r)).min(1.0).asin();
@@ -289,9 +306,9 @@ impl Query {
     #[inline]
     fn lower_bounds(&self) -> [f64; 6] {
         let r = self.r;
-        let margin = 1e-9 * (r + self.d.length());
-        let lsl = (self.cl1 - self.cl0).length();
-        let rsr = (self.cr1 - self.cr0).length();
+        let margin = 1e-9 * (r + self.d.x.abs() + self.d.y.abs());
+        let lsl = norm(self.cl1 - self.cl0);
+        let rsr = norm(self.cr1 - self.cr0);
         let lsr_sq = (self.cr1 - self.cl0).length_squared();
         let rsl_sq = (self.cl1 - self.cr0).length_squared();
         let four_r_sq = 4.0 * r * r;
@@ -323,43 +340,68 @@ impl Query {
         ]
     }
 
-    /// The shortest word and its length, pruning words whose lower bound exceeds the best
-    /// length found so far. Gives exactly the result of `shortest_among(&Word::ALL)`.
+    /// Length of LSL (`s = 1`) or RSR (`s = -1`) in metres without any inverse
+    /// trigonometry: the two turns add up to `w` or `w + 2 pi`, decided by whether the
+    /// tangent direction lies in the turning sector from the start heading to the goal's.
+    /// Equal to `length_m` to rounding (the same snapping of near-zero turns is applied).
+    #[inline]
+    fn outer_length_fast(&self, s: f64, c0: Vec2, c1: Vec2, h1: Vec2) -> f64 {
+        let r = self.r;
+        let v = c1 - c0;
+        let dist = norm(v);
+        let w = self.w(s);
+        if dist <= CONCENTRIC_EPS * r {
+            return r * snap(w);
+        }
+        let u = v / dist;
+        let (cos_u, sin_u) = (self.h0.dot(u), s * self.h0.cross(u));
+        if cos_u > 0.0 && sin_u.abs() <= ANGLE_EPS_RAD {
+            // First turn snapped to 0.
+            return dist + r * snap(w);
+        }
+        // Pseudo-angle: monotone in the turn angle on [0, 2 pi), values in [0, 4).
+        let pseudo = |c: f64, sn: f64| if sn >= 0.0 { 1.0 - c } else { 3.0 + c };
+        let limit = if w >= TAU - 2.0 * ANGLE_EPS_RAD {
+            4.0
+        } else {
+            // The goal heading turned a further ANGLE_EPS_RAD: a last turn of nearly 2 pi
+            // is snapped to 0, so a tangent just past the goal heading is still inside.
+            let h1e = h1 + h1.perp() * (s * ANGLE_EPS_RAD);
+            pseudo(self.h0.dot(h1e), s * self.h0.cross(h1e))
+        };
+        let turns = if pseudo(cos_u, sin_u) <= limit {
+            w
+        } else {
+            w + TAU
+        };
+        dist + r * turns
+    }
+
+    /// The shortest word and its length. LSL and RSR are evaluated without inverse
+    /// trigonometry; LSR, RSL and the CCC words only when a lower bound of their length is
+    /// below the best so far. Agrees with `shortest_among(&Word::ALL)` to rounding (the same
+    /// word unless two words tie to rounding).
     #[inline]
     pub fn shortest_fast(&self) -> Option<(Word, f64)> {
-        let mut lb = self.lower_bounds();
-        let mut best: Option<(Word, f64)> = None;
-        loop {
-            // The unevaluated word with the smallest bound.
-            let mut k = usize::MAX;
-            let mut k_lb = f64::INFINITY;
-            for (i, &b) in lb.iter().enumerate() {
-                if b < k_lb {
-                    k = i;
-                    k_lb = b;
-                }
+        let lsl = self.outer_length_fast(1.0, self.cl0, self.cl1, self.h1);
+        let rsr = self.outer_length_fast(-1.0, self.cr0, self.cr1, self.h1);
+        let mut best = if rsr < lsl {
+            (Word::RSR, rsr)
+        } else {
+            (Word::LSL, lsl)
+        };
+        let lb = self.lower_bounds();
+        for word in [Word::LSR, Word::RSL, Word::RLR, Word::LRL] {
+            if lb[word.index()] > best.1 {
+                continue;
             }
-            if k == usize::MAX {
-                break;
-            }
-            if let Some((_, best_len)) = best
-                && k_lb > best_len
+            if let Some(len) = self.length_m(word)
+                && (len < best.1 || (len == best.1 && word.index() < best.0.index()))
             {
-                break;
-            }
-            lb[k] = f64::INFINITY;
-            let word = Word::ALL[k];
-            if let Some(len) = self.length_m(word) {
-                let better = match best {
-                    None => true,
-                    Some((bw, bl)) => len < bl || (len == bl && word.index() < bw.index()),
-                };
-                if better {
-                    best = Some((word, len));
-                }
+                best = (word, len);
             }
         }
-        best
+        Some(best)
     }
 }
 

@@ -109,16 +109,49 @@ fn every_word_matches_dubins_paths_on_near_queries() {
 }
 
 #[test]
-fn shortest_fast_path_equals_full_evaluation_bitwise() {
+fn shortest_fast_path_equals_full_evaluation() {
     let mut rng = Pcg64Mcg::seed_from_u64(99);
-    for _ in 0..20_000 {
-        let (a, b, r) = random_query(&mut rng);
-        let fast = DubinsPath::shortest_word_and_length(a, b, r).unwrap();
+    let check = |a: Pose2, b: Pose2, r: f64| {
+        let (word, len) = DubinsPath::shortest_word_and_length(a, b, r).unwrap();
         let full = DubinsPath::shortest_among(a, b, r, &Word::ALL)
             .unwrap()
             .unwrap();
-        assert_eq!(fast, (full.word(), full.length_m()));
+        assert!(
+            (len - full.length_m()).abs() <= 1e-12 * len.max(r),
+            "{a:?} {b:?} {r}: {len} vs {}",
+            full.length_m()
+        );
+        if word != full.word() {
+            let other = DubinsPath::with_word(a, b, r, word).unwrap().unwrap();
+            assert!((other.length_m() - full.length_m()).abs() <= 1e-12 * len.max(r));
+        }
         let built = DubinsPath::shortest(a, b, r).unwrap();
-        assert_eq!(built, full);
+        assert_eq!(built.word(), word);
+    };
+    for _ in 0..20_000 {
+        let (a, b, r) = random_query(&mut rng);
+        check(a, b, r);
+    }
+    // Near queries, and headings aligned with the tangents (the sector test's boundaries).
+    for i in 0..20_000 {
+        let r = rng.random_range(300.0..600.0);
+        let a = Pose2::new(0.0, 0.0, rng.random_range(-3.2..3.2));
+        let mut b = Pose2::new(
+            rng.random_range(-4.0 * r..4.0 * r),
+            rng.random_range(-4.0 * r..4.0 * r),
+            rng.random_range(-3.2..3.2),
+        );
+        match i % 4 {
+            0 => b.heading_rad = a.heading_rad,
+            1 => b.position = a.position + a.direction() * rng.random_range(0.0..4.0 * r),
+            2 => b.heading_rad = (b.position - a.position).angle(),
+            _ => {
+                b = Pose2::at(
+                    a.position + a.direction() * rng.random_range(0.0..4.0 * r),
+                    a.heading_rad,
+                )
+            }
+        }
+        check(a, b, r);
     }
 }

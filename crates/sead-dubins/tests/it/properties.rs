@@ -93,7 +93,8 @@ proptest! {
         for p in DubinsPath::all_words(a, b, r).unwrap().into_iter().flatten() {
             prop_assert!(best.length_m() <= p.length_m());
         }
-        prop_assert_eq!(DubinsPath::shortest_length_m(a, b, r).unwrap(), best.length_m());
+        let fast = DubinsPath::shortest_length_m(a, b, r).unwrap();
+        prop_assert!((fast - best.length_m()).abs() <= 1e-12 * fast.max(r));
     }
 
     #[test]

@@ -47,7 +47,8 @@ fn table2_rsl_is_shortest() {
     assert_eq!(best.word(), Word::RSL);
     assert!((best.length_m() / 1000.0 - 0.75918).abs() < 1e-5);
     let (word, len) = DubinsPath::shortest_word_and_length(start, goal, r).unwrap();
-    assert_eq!((word, len), (Word::RSL, best.length_m()));
+    assert_eq!(word, Word::RSL);
+    assert!((len - best.length_m()).abs() < 1e-9);
 }
 
 #[test]
