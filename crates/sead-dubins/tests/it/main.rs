@@ -1,5 +1,6 @@
 //! Integration tests of sead-dubins (one binary).
 
+mod batch;
 mod chain;
 mod edge_cases;
 mod oracle;
