@@ -230,9 +230,11 @@ impl Ellipse {
         }
         let sd = self.scaled(s);
         let dsc = Vec2::new(d.x * self.inv_a, d.y * self.inv_b);
-        if let Some((_, t2)) = line_disc_chord(sd, dsc, Point2::ORIGIN, 1.0) {
-            // The line crosses the ellipse outside the segment: the nearer end is nearest.
-            let t = if t2 <= 0.0 { 0.0 } else { 1.0 };
+        if let Some((t1, t2)) = line_disc_chord(sd, dsc, Point2::ORIGIN, 1.0) {
+            // The distance is convex along the line and zero on the chord: its minimum
+            // over the segment is at the chord's midpoint clamped to [0, 1] (the nearer end
+            // when the chord lies outside; a point of a rounding-thin chord at tangency).
+            let t = (0.5 * (t1 + t2)).clamp(0.0, 1.0);
             return self.closest(s + d * t).0;
         }
         // The line misses: the nearest point of the line is the foot of the ellipse's
@@ -319,9 +321,13 @@ impl Ellipse {
         let d = e - s;
         let sc = self.scaled(s);
         let dsc = Vec2::new(d.x * self.inv_a, d.y * self.inv_b);
-        let raw = if segment_hits_disc(sc, self.scaled(e), Point2::ORIGIN, 1.0) {
+        let raw = if !(d.length_squared() > 0.0) {
+            self.signed_distance(s)
+        } else {
             match line_disc_chord(sc, dsc, Point2::ORIGIN, 1.0) {
-                Some((lo, hi)) => {
+                // The segment crosses the base ellipse: the signed distance is convex, its
+                // minimum lies on the chord.
+                Some((lo, hi)) if lo < 1.0 && hi > 0.0 => {
                     convex_min(
                         |t| self.signed_distance(s + d * t),
                         lo.max(0.0),
@@ -329,10 +335,8 @@ impl Ellipse {
                     )
                     .1
                 }
-                None => self.signed_distance(s),
+                _ => self.segment_distance_outside(s, e),
             }
-        } else {
-            self.segment_distance_outside(s, e)
         };
         fix_sign(raw - self.margin_m, self.segment_intersects(seg))
     }

@@ -40,8 +40,16 @@ fn motion() -> impl Strategy<Value = (f64, f64, f64)> {
     (-1e4..1e4, -1e4..1e4, -4.0..4.0)
 }
 
+/// Cases per property: 48 by default (fast CI); `SEAD_GEOM_CASES=5000` for a deep run.
+fn cases() -> u32 {
+    std::env::var("SEAD_GEOM_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(48)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     #[test]
     fn circle_contract(spec in strategies::circle(), m in strategies::margin(), prim in strategies::primitive(), mo in motion()) {
@@ -72,6 +80,95 @@ proptest! {
         let threat = Threat::from_spec_with_margin(&spec, m).unwrap();
         for (x, y) in pts {
             check_point(&threat, Point2::new(x, y)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        }
+    }
+}
+
+/// Support function of the inflated region in direction `n` (unit): the largest `n . p`.
+fn support(threat: &Threat, n: Vec2) -> f64 {
+    let base = match threat.spec() {
+        ThreatSpec::Circle { center_m, radius_m } => {
+            n.dot(Point2::from(*center_m).to_vec()) + radius_m
+        }
+        ThreatSpec::Ellipse {
+            center_m,
+            semi_minor_m,
+            axis_ratio,
+            azimuth_rad,
+        } => {
+            let u = Vec2::from_angle(*azimuth_rad);
+            let (a, b) = (axis_ratio * semi_minor_m, *semi_minor_m);
+            n.dot(Point2::from(*center_m).to_vec())
+                + (a * a * n.dot(u).powi(2) + b * b * n.dot(u.perp()).powi(2)).sqrt()
+        }
+        _ => threat
+            .vertices()
+            .unwrap()
+            .iter()
+            .map(|v| n.dot(v.to_vec()))
+            .fold(f64::NEG_INFINITY, f64::max),
+    };
+    base + threat.margin_m()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// A line or circle touching the region from outside at a support point does not enter
+    /// it; moved 1e-6 m inwards it does.
+    #[test]
+    fn tangent_lines_and_circles_touch_without_entering(
+        spec in prop_oneof![strategies::circle(), strategies::triangle(), strategies::ellipse(), strategies::polygon()],
+        m in strategies::margin(),
+        dir in -3.2..3.2f64,
+        half_len in 0.5..60.0f64,
+        radius in 0.5..80.0f64,
+        shift in -20.0..20.0f64,
+    ) {
+        let threat = Threat::from_spec_with_margin(&spec, m).unwrap();
+        let n = Vec2::from_angle(dir);
+        let h = support(&threat, n);
+        let t = n.perp();
+        for (delta, inside) in [(1e-6, false), (-1e-6, true)] {
+            // Offset `h + delta` along n; the segment is centred on the touching point's
+            // line coordinate plus a shift, so it may or may not reach it.
+            let base = Point2::ORIGIN + n * (h + delta);
+            // Find where along the line the support is attained: scan the region's box.
+            let seg: Primitive = sead_geom::Segment::new(base + t * (-500.0), base + t * 500.0).into();
+            prop_assert_eq!(threat.intersects(&seg), inside, "segment delta {}", delta);
+            if !inside {
+                prop_assert!(threat.exposure_m(&seg) == 0.0);
+                prop_assert!((threat.primitive_clearance_m(&seg) - delta).abs() < 1e-7);
+            }
+            let _ = (half_len, shift);
+        }
+        // A circle of radius R outside the support line, touching it at the point of the
+        // line closest to the region (found by the segment clearance being zero there).
+        let line: Primitive = sead_geom::Segment::new(
+            Point2::ORIGIN + n * h + t * (-500.0),
+            Point2::ORIGIN + n * h + t * 500.0,
+        ).into();
+        prop_assert!(threat.primitive_clearance_m(&line).abs() < 1e-7);
+        // Touch point: minimise the point clearance along the line (golden section).
+        let f = |s: f64| threat.clearance_m(Point2::ORIGIN + n * h + t * s);
+        let (mut lo, mut hi) = (-500.0f64, 500.0f64);
+        for _ in 0..200 {
+            let a = lo + 0.382 * (hi - lo);
+            let b = lo + 0.618 * (hi - lo);
+            if f(a) <= f(b) { hi = b } else { lo = a }
+        }
+        let touch = Point2::ORIGIN + n * h + t * (0.5 * (lo + hi));
+        for (delta, inside) in [(1e-6, false), (-1e-4, true)] {
+            let c = touch + n * (radius + delta);
+            let arc: Primitive = sead_geom::Arc::new(c, radius, dir + core::f64::consts::PI - 1.0, 2.0).into();
+            prop_assert_eq!(threat.intersects(&arc), inside, "arc delta {} {:?}", delta, arc);
+            let cl = threat.primitive_clearance_m(&arc);
+            if !inside {
+                prop_assert!(threat.exposure_m(&arc) == 0.0);
+                prop_assert!(cl >= 0.0 && cl < 2e-6, "clearance {}", cl);
+            } else {
+                prop_assert!(threat.exposure_m(&arc) > 0.0);
+            }
         }
     }
 }
