@@ -121,26 +121,21 @@ proptest! {
         spec in prop_oneof![strategies::circle(), strategies::triangle(), strategies::ellipse(), strategies::polygon()],
         m in strategies::margin(),
         dir in -3.2..3.2f64,
-        half_len in 0.5..60.0f64,
         radius in 0.5..80.0f64,
-        shift in -20.0..20.0f64,
     ) {
         let threat = Threat::from_spec_with_margin(&spec, m).unwrap();
         let n = Vec2::from_angle(dir);
         let h = support(&threat, n);
         let t = n.perp();
         for (delta, inside) in [(1e-6, false), (-1e-6, true)] {
-            // Offset `h + delta` along n; the segment is centred on the touching point's
-            // line coordinate plus a shift, so it may or may not reach it.
+            // The line at offset `h + delta` along n, long enough to pass the whole region.
             let base = Point2::ORIGIN + n * (h + delta);
-            // Find where along the line the support is attained: scan the region's box.
             let seg: Primitive = sead_geom::Segment::new(base + t * (-500.0), base + t * 500.0).into();
             prop_assert_eq!(threat.intersects(&seg), inside, "segment delta {}", delta);
             if !inside {
                 prop_assert!(threat.exposure_m(&seg) == 0.0);
                 prop_assert!((threat.primitive_clearance_m(&seg) - delta).abs() < 1e-7);
             }
-            let _ = (half_len, shift);
         }
         // A circle of radius R outside the support line, touching it at the point of the
         // line closest to the region (found by the segment clearance being zero there).
@@ -165,7 +160,7 @@ proptest! {
             let cl = threat.primitive_clearance_m(&arc);
             if !inside {
                 prop_assert!(threat.exposure_m(&arc) == 0.0);
-                prop_assert!(cl >= 0.0 && cl < 2e-6, "clearance {}", cl);
+                prop_assert!((0.0..2e-6).contains(&cl), "clearance {}", cl);
             } else {
                 prop_assert!(threat.exposure_m(&arc) > 0.0);
             }
