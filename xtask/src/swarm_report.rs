@@ -262,6 +262,8 @@ fn render(budget: Budget, cells: &[Cell]) -> String {
 fn ratio(r: f64) -> String {
     if r.is_nan() {
         "n/a (0/0)".into()
+    } else if r != 0.0 && r.abs() < 1e-2 {
+        format!("{r:.2e}")
     } else {
         format!("{r:.3}")
     }
