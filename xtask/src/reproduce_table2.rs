@@ -128,8 +128,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let text = report()?;
     print!("{text}");
     if !args.no_write {
-        let dir =
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/reproduce/table2");
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let root = root.canonicalize().unwrap_or(root);
+        let dir = root.join("target/reproduce/table2");
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
         let file = dir.join("report.txt");
         std::fs::write(&file, &text).with_context(|| format!("writing {}", file.display()))?;
