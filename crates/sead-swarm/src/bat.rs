@@ -44,7 +44,8 @@ pub const DEFAULT_BAT_POPULATION: usize = 40;
 /// let bat = sead_swarm::BatParams::default().check()?;
 /// # Ok::<(), sead_swarm::SwarmError>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct BatParams {
     /// Number of bats (N_P), at least 1.
     pub population: usize,
@@ -137,7 +138,8 @@ pub struct Bat {
 /// let ibat = sead_swarm::ImprovedBatParams { population: 200, ..Default::default() }.check()?;
 /// # Ok::<(), sead_swarm::SwarmError>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct ImprovedBatParams {
     /// Number of bats (N_P), at least 1.
     pub population: usize,

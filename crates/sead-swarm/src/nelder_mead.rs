@@ -10,7 +10,7 @@ use crate::error::positive;
 use crate::{RunResult, StopReason, StopRules, SwarmError};
 
 /// Which spread of the simplex values Eq. (32) compares with epsilon.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ConvergenceTest {
     /// Standard deviation of the `n + 1` vertex values about their mean,
     /// `sqrt(sum (f_i - mean f)^2 / (n + 1)) < epsilon` (Nelder & Mead 1965).
@@ -38,7 +38,8 @@ pub const DEFAULT_ITERATIONS_PER_DIMENSION: usize = 200;
 /// let nm = nm.check()?;
 /// # Ok::<(), sead_swarm::SwarmError>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct NelderMeadParams {
     /// Convergence threshold epsilon of Eq. (32), `> 0`, in cost units.
     pub tolerance: f64,

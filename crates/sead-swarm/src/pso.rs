@@ -20,7 +20,7 @@ use crate::runner::{Evaluator, Method, Progress};
 use crate::{Problem, SwarmError, SwarmRng};
 
 /// What happens to a particle that leaves the box.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Boundary {
     /// Put it on the boundary and zero that velocity component ("absorbing walls").
     #[default]
@@ -47,7 +47,8 @@ pub const DEFAULT_FEASIBLE_FRACTION: f64 = 0.5;
 /// let pso = sead_swarm::PsoParams { population: 30, ..Default::default() }.check()?;
 /// # Ok::<(), sead_swarm::SwarmError>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct PsoParams {
     /// Number of particles (N_P), at least 1.
     pub population: usize,
@@ -137,7 +138,8 @@ pub struct Pso {
 /// let ipso = sead_swarm::ImprovedPsoParams { population: 200, ..Default::default() }.check()?;
 /// # Ok::<(), sead_swarm::SwarmError>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct ImprovedPsoParams {
     /// Number of particles (N_P), at least 1.
     pub population: usize,

@@ -15,7 +15,8 @@ use crate::{Problem, SwarmError, SwarmRng, check_bounds, rng::uniform};
 /// let stop = sead_swarm::StopRules { max_iterations: Some(100), ..Default::default() };
 /// assert_eq!(stop.max_evaluations, None);
 /// ```
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct StopRules {
     /// Stop after this many iterations (the initialisation is not an iteration).
     pub max_iterations: Option<usize>,
@@ -101,7 +102,7 @@ impl StopRules {
 }
 
 /// Why a run stopped.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum StopReason {
     /// [`StopRules::max_iterations`] reached.
     MaxIterations,
@@ -116,7 +117,7 @@ pub enum StopReason {
 }
 
 /// What a run returns.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunResult {
     /// The best point evaluated (inside the bounds for a population run).
     pub best_x: Vec<f64>,
@@ -204,7 +205,7 @@ pub trait Method {
 }
 
 /// How a batch of cost evaluations is spread over threads. Results never depend on it.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Parallelism {
     /// Time the first batch on one thread, then give each rayon task at least ~20 us of
     /// work (cheap costs stay on one thread, costly ones spread over the pool).

@@ -407,3 +407,31 @@ fn nelder_mead_input_errors() {
         })
     ));
 }
+
+#[test]
+fn params_and_results_round_trip_through_json_with_defaults() {
+    let partial: ImprovedPsoParams = serde_json::from_str(r#"{"population": 200}"#).unwrap();
+    assert_eq!(
+        partial,
+        ImprovedPsoParams {
+            population: 200,
+            ..Default::default()
+        }
+    );
+    let bat: ImprovedBatParams = serde_json::from_str(r#"{"walk_scale": 0.02}"#).unwrap();
+    assert_eq!(bat.walk_scale, 0.02);
+    assert!(serde_json::from_str::<PsoParams>(r#"{"populaton": 3}"#).is_err());
+    let nm: NelderMeadParams = serde_json::from_str("{}").unwrap();
+    assert_eq!(nm.tolerance, 0.001);
+    let p = TestFunction::Sphere.problem(2).unwrap();
+    let r = minimize(
+        &p,
+        &PsoParams::default().check().unwrap(),
+        &StopRules::iterations(3),
+        &mut rng_from_seed(1),
+    )
+    .unwrap();
+    let back: sead_swarm::RunResult =
+        serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();
+    assert_eq!(back, r);
+}

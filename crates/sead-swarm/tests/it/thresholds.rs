@@ -61,7 +61,12 @@ fn check(method_index: usize, table: &Table) {
     for &(function, dim, threshold) in table {
         let problem = function.problem(dim).unwrap();
         let costs: Vec<f64> = (0..SEEDS)
-            .map(|seed| method.run(&problem, &stop, &mut rng_from_seed(seed)).unwrap().best_cost)
+            .map(|seed| {
+                method
+                    .run(&problem, &stop, &mut rng_from_seed(seed))
+                    .unwrap()
+                    .best_cost
+            })
             .collect();
         let successes = costs.iter().filter(|&&c| c <= threshold).count();
         assert!(
