@@ -78,3 +78,49 @@ fn different_seeds_differ() {
         assert_ne!(a.best_x, b.best_x, "{}", method.name());
     }
 }
+
+/// A cost of about 50 us that records which rayon worker evaluated it.
+struct Recording {
+    inner: sead_swarm::functions::TestProblem,
+    workers: std::sync::Mutex<std::collections::BTreeSet<Option<usize>>>,
+}
+
+impl Problem for Recording {
+    fn bounds(&self) -> &[[f64; 2]] {
+        self.inner.bounds()
+    }
+    fn cost(&self, x: &[f64]) -> f64 {
+        let t0 = std::time::Instant::now();
+        while t0.elapsed() < std::time::Duration::from_micros(50) {
+            std::hint::spin_loop();
+        }
+        self.workers
+            .lock()
+            .unwrap()
+            .insert(rayon::current_thread_index());
+        self.inner.cost(x)
+    }
+}
+
+#[test]
+fn costly_batches_are_spread_over_the_pool() {
+    let problem = Recording {
+        inner: TestFunction::Sphere.problem(3).unwrap(),
+        workers: Default::default(),
+    };
+    let pso = sead_swarm::PsoParams {
+        population: 40,
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
+    let r = pool(2).install(|| {
+        Runner::new(&problem, &pso)
+            .stop(StopRules::iterations(100))
+            .run(&mut rng_from_seed(1))
+            .unwrap()
+    });
+    assert_eq!(r.evaluations, 40 * 101);
+    let workers = problem.workers.into_inner().unwrap();
+    assert_eq!(workers.len(), 2, "{workers:?}");
+}
