@@ -90,6 +90,18 @@ impl ArcSample {
         }
     }
 
+    /// Tightens the lower bound of a convex function of the plane (a signed distance to a
+    /// convex set) sampled along the arc: with `slope` the derivative along the arc of its
+    /// supporting plane at the sample, the gradient inequality and the arc's deviation from
+    /// its tangent (at most `kappa w^2 / 2`) give `f >= value - |slope| w - kappa w^2 / 2`.
+    #[inline]
+    pub(crate) fn with_convex_lower(mut self, slope: f64, kappa: f64, w: f64) -> Self {
+        self.lower = self
+            .lower
+            .max(self.value - slope.abs() * w - 0.5 * kappa * w * w);
+        self
+    }
+
     /// Tightens the bounds with a second-order Taylor bound: `slope` is the derivative at
     /// the sample, `m2` a bound of `|f''|` valid on the whole interval.
     #[inline]
@@ -183,7 +195,11 @@ pub(crate) fn min_clearance(shape: &impl ArcClearance, arc: &ArcGeom) -> f64 {
     if !(arc.length_m > 0.0) || best.is_nan() {
         return best;
     }
-    best = best.min(shape.sample(arc, arc.length_m, 0.0).value);
+    // A coarse pass first, so that pruning starts from a good incumbent.
+    for k in 1..=32 {
+        let v = shape.sample(arc, arc.length_m * k as f64 / 32.0, 0.0).value;
+        best = best.min(v);
+    }
     let mut budget = MAX_SAMPLES;
     min_rec(shape, arc, 0.0, arc.length_m, 0, &mut best, &mut budget);
     best
@@ -215,4 +231,84 @@ fn min_rec(
     }
     min_rec(shape, arc, s0, mid, depth + 1, best, budget);
     min_rec(shape, arc, mid, s1, depth + 1, best, budget);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::ellipse::Ellipse;
+    use crate::shape::polygon::{Polygon, Triangle};
+
+    /// Every sample's bounds hold on dense points of its interval.
+    fn bounds_hold(shape: &impl ArcClearance, exact: impl Fn(Point2) -> f64, arc: &Arc) {
+        let g = ArcGeom::new(arc);
+        let len = g.length_m;
+        for k in 0..200 {
+            let mid = len * (k as f64 + 0.5) / 200.0;
+            for w in [len / 3.0, len / 17.0, len / 200.0, 1e-3, 1e-6] {
+                let smp = shape.sample(&g, mid, w);
+                for j in 0..=100 {
+                    let s = (mid - w + 2.0 * w * j as f64 / 100.0).clamp(0.0, len);
+                    let v = exact(g.point_tangent(s).0);
+                    assert!(
+                        v >= smp.lower - 1e-9 && v <= smp.upper + 1e-9,
+                        "mid {mid} w {w} s {s}: {v} not in [{}, {}] (value {})",
+                        smp.lower,
+                        smp.upper,
+                        smp.value
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn ellipse_arc_bounds_hold() {
+        let e = Ellipse::new(
+            Point2::new(-7.296972718760156, 11.230703056343485),
+            0.8997364671873135,
+            9.686981873445648 * 7.458280567802039,
+            9.686981873445648,
+            0.0,
+        );
+        let arc = Arc::new(
+            Point2::new(-4.93269827572872, -34.65897597118091),
+            47.68272836033671,
+            0.0,
+            -5.6673583525125935,
+        );
+        bounds_hold(&e, |p| e.clearance(p), &arc);
+        let e = Ellipse::new(Point2::new(1.0, 2.0), 0.3, 6.0, 1.0, 0.7);
+        bounds_hold(
+            &e,
+            |p| e.clearance(p),
+            &Arc::new(Point2::new(0.0, -3.0), 4.5, 0.2, 5.0),
+        );
+    }
+
+    #[test]
+    fn polygon_arc_bounds_hold() {
+        let verts = vec![
+            Point2::new(0.0, 0.0),
+            Point2::new(4.0, 0.0),
+            Point2::new(5.0, 3.0),
+            Point2::new(1.0, 4.0),
+        ];
+        for m in [0.0, 0.8] {
+            let p = Polygon::new(verts.clone(), m);
+            let v = p.view();
+            bounds_hold(
+                &v,
+                |q| v.clearance(q),
+                &Arc::new(Point2::new(2.0, -1.0), 3.5, 0.1, 5.5),
+            );
+            let t = Triangle::new([verts[0], verts[1], verts[2]], m);
+            let tv = t.view();
+            bounds_hold(
+                &tv,
+                |q| tv.clearance(q),
+                &Arc::new(Point2::new(2.0, 4.0), 2.5, -2.0, 4.0),
+            );
+        }
+    }
 }

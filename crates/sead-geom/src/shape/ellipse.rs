@@ -392,15 +392,19 @@ impl ArcClearance for Ellipse {
         let c = self.classify(v);
         let f = fix_sign(c.sd - self.margin_m, c.inside);
         let mut smp = ArcSample::lipschitz(f, w);
-        if c.sd - w > -0.5 * self.rho_min && w > 0.0 {
-            // The interval lies where the signed distance is smooth, with |Hessian| <= 2 /
-            // rho_min; its gradient is the ellipse normal at the nearest point.
-            let normal = Vec2::new(
-                c.near.x * self.inv_a * self.inv_a,
-                c.near.y * self.inv_b * self.inv_b,
-            );
-            if let Some(normal) = normal.normalized() {
-                let slope = normal.dot(self.local_dir(tan));
+        // The gradient of the signed distance is the ellipse normal at the nearest point
+        // (a subgradient on the medial axis).
+        let normal = Vec2::new(
+            c.near.x * self.inv_a * self.inv_a,
+            c.near.y * self.inv_b * self.inv_b,
+        );
+        if let (Some(normal), true) = (normal.normalized(), w > 0.0) {
+            let slope = normal.dot(self.local_dir(tan));
+            // Convexity of the signed distance bounds it from below everywhere.
+            smp = smp.with_convex_lower(slope, arc.curvature(), w);
+            if c.sd - w > -0.5 * self.rho_min {
+                // The interval lies where the signed distance is smooth, with |Hessian| <=
+                // 2 / rho_min.
                 smp = smp.with_second_order(slope, 2.0 / self.rho_min + arc.curvature(), w);
             }
         }

@@ -291,6 +291,10 @@ impl PolyView<'_> {
         let (s, d) = (seg.start, seg.delta());
         let m = self.margin_m;
         let (mut lo, mut hi) = self.base_chord(s, d);
+        if !(lo < hi) {
+            // An empty chord must not widen the hull below.
+            (lo, hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        }
         if m > 0.0 {
             let m2 = m * m;
             for i in 0..self.verts.len() {
@@ -392,12 +396,17 @@ impl ArcClearance for PolyView<'_> {
         let sd = dist.max(h);
         let mut smp = ArcSample::lipschitz(sd - m, w);
         smp.lower = smp.lower.max(lo_h - m);
-        let delta = sd - w;
-        if delta > 0.0 && dist > 0.0 {
-            // The whole interval is outside the base polygon, where the distance is C^{1,1}
-            // with |Hessian| <= 1 / distance.
+        if dist > 0.0 {
             let slope = (p - q).dot(tan) / dist;
-            smp = smp.with_second_order(slope, 1.0 / delta + kappa, w);
+            // The signed distance of a convex set is convex: its gradient inequality bounds
+            // it from below everywhere.
+            smp = smp.with_convex_lower(slope, kappa, w);
+            let delta = sd - w;
+            if delta > 0.0 {
+                // The whole interval is outside the base polygon, where the distance is
+                // C^{1,1} with |Hessian| <= 1 / distance.
+                smp = smp.with_second_order(slope, 1.0 / delta + kappa, w);
+            }
         }
         smp
     }

@@ -298,3 +298,45 @@ fn ellipse_margin_is_the_exact_offset_curve() {
         assert!(!e.contains(p + n * 0.401));
     }
 }
+
+#[test]
+fn inflated_thin_triangle_chord_ignores_missed_base() {
+    // Found by the deep property run: the line misses the base triangle, whose empty
+    // chord must not widen the chord of the rounded region.
+    let spec = ThreatSpec::Polygon {
+        vertices_m: vec![
+            [-32.28790731013203, -23.072468317321384],
+            [-35.28089234962883, -14.030954760887893],
+            [-39.344238843152624, -10.076981615423268],
+        ],
+    };
+    let t = Threat::from_spec_with_margin(&spec, 4.741149092376567).unwrap();
+    let s = seg(
+        (-74.54831815691117, 19.00886311880697),
+        (-25.635863684723518, -14.840964711459504),
+    );
+    check_primitive(&t, &s, &ContractConfig::default()).unwrap();
+    assert!((t.exposure_m(&s) - 8.2213).abs() < 1e-3);
+}
+
+#[test]
+fn long_arc_through_thin_ellipse_finds_deepest_point() {
+    // Found by the deep property run: the arc passes near the centre (depth about b);
+    // the branch and bound must not stop at a shallow local minimum.
+    let spec = ThreatSpec::Ellipse {
+        center_m: [-7.296972718760156, 11.230703056343485],
+        semi_minor_m: 9.686981873445648,
+        axis_ratio: 7.458280567802039,
+        azimuth_rad: 0.8997364671873135,
+    };
+    let t = Threat::from_spec(&spec).unwrap();
+    let arc: Primitive = Arc::new(
+        Point2::new(-4.93269827572872, -34.65897597118091),
+        47.68272836033671,
+        0.0,
+        -5.6673583525125935,
+    )
+    .into();
+    check_primitive(&t, &arc, &ContractConfig::default()).unwrap();
+    assert!((t.primitive_clearance_m(&arc) + 9.68208).abs() < 1e-4);
+}
