@@ -422,7 +422,8 @@ pub struct Observation<'r> {
     pub best_cost: f64,
     /// Best point so far.
     pub best_x: &'r [f64],
-    /// Fraction of the run done, in `[0, 1]` (see [`Progress::fraction`]).
+    /// Fraction of the run done, in `[0, 1]`: the larger of `iteration / max_iterations`
+    /// and `evaluations / max_evaluations` (for progress bars).
     pub fraction: f64,
 }
 
@@ -537,11 +538,19 @@ impl<'a, 'o, P: Problem + ?Sized, M: Method> Runner<'a, 'o, P, M> {
         if self.observers.is_empty() {
             return;
         }
-        let fraction = if iteration == 0 {
-            0.0
-        } else {
-            Progress::new(stop, iteration + 1, eval.evaluations()).fraction
-        };
+        // Fraction done after `iteration` iterations: iterations / max_iterations or
+        // evaluations / max_evaluations, whichever is larger.
+        let by_iterations = stop.max_iterations.map_or(0.0, |m| {
+            if m == 0 {
+                1.0
+            } else {
+                iteration as f64 / m as f64
+            }
+        });
+        let by_evaluations = stop
+            .max_evaluations
+            .map_or(0.0, |m| eval.evaluations() as f64 / m as f64);
+        let fraction = by_iterations.max(by_evaluations).clamp(0.0, 1.0);
         let obs = Observation {
             iteration,
             evaluations: eval.evaluations(),

@@ -271,7 +271,7 @@ fn observer_sees_every_iteration_in_order() {
     for (k, &(it, best, frac)) in seen.iter().enumerate() {
         assert_eq!(it, k);
         assert_eq!(best, r.history[k]);
-        assert!((0.0..=1.0).contains(&frac));
+        assert_eq!(frac, k as f64 / 12.0);
     }
     assert_eq!(seen.last().unwrap().2, 1.0);
 }
