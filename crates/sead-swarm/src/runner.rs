@@ -175,6 +175,41 @@ impl Progress {
 /// through the [`Evaluator`], which counts them, keeps the best point and runs batches
 /// in parallel. Methods draw every random number sequentially from the `rng` they are
 /// given, so a run is bit-identical for any number of rayon threads.
+///
+/// A new method only moves points and hands batches to the evaluator; the runner does
+/// the rest. Pure random search, for example:
+///
+/// ```
+/// use sead_swarm::{functions::TestFunction, minimize, Evaluator, Method, Problem, Progress,
+///                  StopRules, SwarmError, SwarmRng, rng_from_seed};
+///
+/// struct RandomSearch { population: usize }
+///
+/// impl Method for RandomSearch {
+///     type State = (Vec<f64>, Vec<f64>); // positions, costs
+///     fn name(&self) -> &'static str { "random" }
+///     fn population(&self) -> usize { self.population }
+///     fn init<P: Problem + ?Sized>(&self, eval: &mut Evaluator<'_, P>, rng: &mut SwarmRng)
+///         -> Result<Self::State, SwarmError> {
+///         let mut state = (vec![0.0; self.population * eval.dim()], vec![0.0; self.population]);
+///         eval.sample_population(0.0, &mut state.0, rng);
+///         eval.evaluate_batch(&state.0, &mut state.1)?;
+///         Ok(state)
+///     }
+///     fn step<P: Problem + ?Sized>(&self, state: &mut Self::State, eval: &mut Evaluator<'_, P>,
+///         _progress: Progress, rng: &mut SwarmRng) -> Result<(), SwarmError> {
+///         eval.sample_population(0.0, &mut state.0, rng);
+///         eval.evaluate_batch(&state.0, &mut state.1)
+///     }
+/// }
+///
+/// let problem = TestFunction::Sphere.problem(2)?;
+/// let r = minimize(&problem, &RandomSearch { population: 10 }, &StopRules::evaluations(1000),
+///                  &mut rng_from_seed(1))?;
+/// assert_eq!(r.evaluations, 1000);
+/// assert!(r.best_cost < 100.0);
+/// # Ok::<(), SwarmError>(())
+/// ```
 pub trait Method {
     /// The population and whatever else persists between iterations.
     type State: Send;
