@@ -46,6 +46,10 @@ pub struct Args {
     /// Sample budget of the second RRT-family table (default 30000; `--quick`: 4000).
     #[arg(long)]
     large_budget: Option<usize>,
+    /// Rayon threads for the runs (default: all cores). `--threads 1` runs one plan at a time,
+    /// so the time column is free of contention between runs.
+    #[arg(long)]
+    threads: Option<usize>,
     /// Output directory (default target/reproduce/table3[-quick]).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -478,6 +482,16 @@ fn fig12(setup: &Setup, best: &[(String, Vec<[f64; 2]>)]) -> svg::Document {
 
 /// Runs the task.
 pub fn run(args: Args) -> anyhow::Result<()> {
+    match args.threads {
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()?
+            .install(|| run_in_pool(args)),
+        None => run_in_pool(args),
+    }
+}
+
+fn run_in_pool(args: Args) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let setup = load(&args)?;
     let runs = args.runs.unwrap_or(if args.quick { 3 } else { 30 });
@@ -498,7 +512,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let paper = planners(&setup, args.auto_l, setup.rrt)?;
     let names: Vec<String> = paper.iter().map(|p| p.name().to_owned()).collect();
     println!(
-        "reproduce-table3: scenario {}, {} threats, start ({:.1}, {:.1}) km, goal ({:.1}, {:.1}) km, r = {:.0} m, {} runs, seed {}",
+        "reproduce-table3: scenario {}, {} threats, start ({:.1}, {:.1}) km, goal ({:.1}, {:.1}) km, r = {:.0} m, {} runs, seed {}, {} rayon threads",
         setup.name,
         setup.field.len(),
         setup.start.position.x / 1e3,
@@ -507,7 +521,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         setup.goal.position.y / 1e3,
         setup.turn_radius_m,
         runs,
-        args.seed
+        args.seed,
+        rayon::current_num_threads()
     );
     let t_paper = Instant::now();
     let table1 = run_all(
@@ -726,6 +741,7 @@ mod tests {
             waypoints: None,
             auto_l: false,
             large_budget: Some(3_000),
+            threads: Some(2),
             out: Some(out.clone()),
         };
         run(args).unwrap();

@@ -56,6 +56,11 @@ mod problem;
 mod rrt;
 mod swarm;
 
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 pub use error::PpgError;
 pub use path::SearchBox;
 pub use plan::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner};

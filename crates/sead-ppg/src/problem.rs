@@ -8,8 +8,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::path::leg_primitives;
 
-/// The penalty factor delta of Eqs. (16)-(17): 1000 in the paper.
-pub const PAPER_PENALTY_DELTA: f64 = 1000.0;
+/// The penalty factor delta of Eqs. (16)-(17), metres: the paper's 1000 in its length unit,
+/// the kilometre (its coordinates, Table 7 and Sec. 3.2, are in km), i.e. 1000 km = 1e6 m.
+///
+/// The unit matters: with delta = 1000 m a path through a threat costs only 1 km more than
+/// its length, so whenever going around costs more than 1 km the optimiser prefers to cross
+/// the threat. At 1e6 m every feasible path beats every infeasible one in this 40 km world,
+/// which is what the penalty method needs ("delta is a large positive number", Sec. 4.3.2).
+pub const PAPER_PENALTY_DELTA: f64 = 1.0e6;
 
 /// Fitness returned when a Dubins leg cannot be built (never for a validated request).
 const UNBUILDABLE_COST: f64 = 1e30;

@@ -2,7 +2,10 @@
 
 use sead_dubins::{DubinsChain, PointAtNext};
 use sead_geom::{Aabb, Point2, Pose2, ThreatField, ThreatSpec};
-use sead_ppg::{PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
+use sead_ppg::{PathObjective, WaypointProblem};
+
+/// delta of the hand-built cases: 1000 (in metres here), so the sums read as in Eqs. 15-17.
+const DELTA: f64 = 1000.0;
 use sead_swarm::Problem;
 
 fn disc_field() -> ThreatField {
@@ -34,7 +37,7 @@ fn problem(field: &ThreatField, l: usize, objective: PathObjective) -> WaypointP
         Pose2::new(10_000.0, 0.0, 0.0),
         l,
         region,
-        PAPER_PENALTY_DELTA,
+        DELTA,
         objective,
         500.0,
         8,
@@ -164,7 +167,7 @@ fn dubins_objective_penalises_a_chain_that_cuts_into_a_threat() {
         Pose2::new(10_000.0, 3_000.0, 0.0),
         1,
         region,
-        PAPER_PENALTY_DELTA,
+        DELTA,
         PathObjective::DubinsChain,
         1_500.0,
         8,
@@ -194,4 +197,74 @@ fn feasible_individual_is_feasible() {
         }
     }
     assert!(found >= 15, "only {found} of 20");
+}
+
+mod brute_force {
+    use proptest::prelude::*;
+    use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, ThreatField, ThreatSpec};
+    use sead_ppg::{PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
+
+    fn spec() -> impl Strategy<Value = ThreatSpec> {
+        let c = (0.0..10_000.0f64, 0.0..10_000.0f64);
+        prop_oneof![
+            (c.clone(), 200.0..2_000.0f64).prop_map(|((x, y), r)| ThreatSpec::Circle {
+                center_m: [x, y],
+                radius_m: r
+            }),
+            (c.clone(), 300.0..3_000.0f64, -3.2..3.2f64).prop_map(|((x, y), s, a)| {
+                ThreatSpec::Triangle {
+                    center_m: [x, y],
+                    side_m: s,
+                    azimuth_rad: a,
+                }
+            }),
+            (c, 200.0..1_500.0f64, 1.05..3.0f64, -3.2..3.2f64).prop_map(|((x, y), r, k, a)| {
+                ThreatSpec::Ellipse {
+                    center_m: [x, y],
+                    semi_minor_m: r,
+                    axis_ratio: k,
+                    azimuth_rad: a,
+                }
+            }),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// Eqs. (15)-(18) computed directly with the field's own counting queries.
+        #[test]
+        fn fitness_matches_eqs_15_to_18_by_brute_force(
+            specs in prop::collection::vec(spec(), 1..8),
+            margin_m in prop_oneof![Just(0.0), 10.0..300.0f64],
+            x in prop::collection::vec(0.0..10_000.0f64, 6),
+        ) {
+            let field = ThreatField::from_specs(&specs, margin_m).unwrap();
+            let region = Aabb { min: Point2::new(0.0, 0.0), max: Point2::new(10_000.0, 10_000.0) };
+            let (start, goal) = (Point2::new(0.0, 0.0), Point2::new(10_000.0, 10_000.0));
+            let p = WaypointProblem::new(
+                &field,
+                Pose2::at(start, 0.0),
+                Pose2::at(goal, 0.0),
+                3,
+                region,
+                PAPER_PENALTY_DELTA,
+                PathObjective::Polyline,
+                500.0,
+                4,
+            );
+            let pts = [start, Point2::new(x[0], x[1]), Point2::new(x[2], x[3]), Point2::new(x[4], x[5]), goal];
+            let length: f64 = pts.windows(2).map(|w| w[0].distance(w[1])).sum();
+            let j1 = PAPER_PENALTY_DELTA
+                * pts[1..4].iter().map(|&q| field.count_containing(q)).sum::<usize>() as f64;
+            let j2 = PAPER_PENALTY_DELTA
+                * pts
+                    .windows(2)
+                    .map(|w| field.count_intersecting(&Primitive::Segment(Segment::new(w[0], w[1]))))
+                    .sum::<usize>() as f64;
+            let expected = length + j1 + if j1 == 0.0 { j2 } else { 0.0 };
+            let t = p.terms(&x);
+            prop_assert!((t.fitness - expected).abs() <= 1e-9 * expected, "{} vs {}", t.fitness, expected);
+            prop_assert_eq!(t.j1, j1);
+        }
+    }
 }
