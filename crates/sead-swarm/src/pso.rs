@@ -130,7 +130,8 @@ pub struct Pso {
 ///    copies of the best point are mutated, each coordinate with probability `1/n`
 ///    (at least one), by `N(0, sigma^2)` with `sigma` = `mutation_scale` (interpolated
 ///    from start to end over the run) times the box width; the mutants are evaluated
-///    and the best of them becomes the global best if it is better.
+///    and the best of them becomes the global best if it is better (and replaces the
+///    worst personal best if it beats it, so the swarm's memory keeps it).
 ///
 /// The "fraction of the run" is [`crate::Progress::fraction`] (iterations or evaluations).
 ///
