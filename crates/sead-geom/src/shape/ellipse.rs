@@ -332,6 +332,8 @@ impl Ellipse {
                         |t| self.signed_distance(s + d * t),
                         lo.max(0.0),
                         hi.min(1.0),
+                        // 1e-10 m along the segment.
+                        1e-10 / d.length().max(1e-300),
                     )
                     .1
                 }

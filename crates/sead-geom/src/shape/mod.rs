@@ -158,9 +158,11 @@ pub(crate) fn bracketed_root(
     if f_lo.abs() <= f_hi.abs() { lo } else { hi }
 }
 
-/// Minimum of a convex function on `[lo, hi]` by golden-section search, to a bracket of a
-/// few ulps. Returns `(t, f(t))`, the best of the sampled points (ends included).
-pub(crate) fn convex_min(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
+/// Minimum of a convex function on `[lo, hi]` by golden-section search, until the bracket
+/// is `tol` wide (or a few ulps). Returns `(t, f(t))`, the best of the sampled points (ends
+/// included); for a 1-Lipschitz function of `t` scaled by `len`, the value is within
+/// `tol * len` of the minimum.
+pub(crate) fn convex_min(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> (f64, f64) {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
     let mut best = (lo, f(lo));
     let f_hi = f(hi);
@@ -182,7 +184,8 @@ pub(crate) fn convex_min(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64)
         if f2 < best.1 {
             best = (x2, f2);
         }
-        if b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(f64::MIN_POSITIVE) {
+        if b - a <= tol || b - a <= 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
+        {
             break;
         }
         if f1 <= f2 {
