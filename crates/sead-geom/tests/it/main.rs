@@ -8,4 +8,5 @@ mod bad_input;
 mod contract;
 mod edge_cases;
 mod field;
+mod paper;
 mod strategies;
