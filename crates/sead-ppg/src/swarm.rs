@@ -39,7 +39,8 @@ pub struct SwarmPlannerConfig {
     pub waypoints: WaypointCount,
     /// Search box, Eqs. (7)-(8) (default 5 km each way).
     pub search_box: SearchBox,
-    /// Penalty factor delta of Eqs. (16)-(17) (default 1000, the paper's).
+    /// Penalty factor delta of Eqs. (16)-(17), metres (default [`PAPER_PENALTY_DELTA`]: the
+    /// paper's 1000 in its unit, the kilometre).
     pub penalty_delta: f64,
     /// What the length term measures (default: the paper's polyline).
     pub objective: PathObjective,

@@ -22,9 +22,21 @@ enum Command {
     },
     /// Print the JSON schema of the scenario format.
     Schema,
-    /// Plan a scenario (default: the embedded paper SEAD scenario).
+    /// Plan, coordinate, verify and simulate a mission (default: the embedded paper scenario).
     Plan {
         /// The scenario file (RON); omit to plan the embedded paper scenario.
+        file: Option<PathBuf>,
+        /// Time step of the flight simulation, seconds.
+        #[arg(long, default_value_t = 0.5)]
+        step_s: f64,
+        /// Optimise the waypoint polyline as the paper does (Eq. 15) instead of the smoothed
+        /// Dubins path; smoothing may then enter a threat, which is reported as an error.
+        #[arg(long)]
+        polyline_objective: bool,
+    },
+    /// Print each UAV's threat-free Dubins bound and flight-time window (no planning).
+    Bounds {
+        /// The scenario file (RON); omit for the embedded paper scenario.
         file: Option<PathBuf>,
     },
 }
@@ -41,7 +53,11 @@ mod sead_sim_cli {
     use std::path::Path;
     use std::process::ExitCode;
 
+    use std::time::Instant;
+
     use miette::{LabeledSpan, NamedSource, Report};
+    use sead_ppg::PathObjective;
+    use sead_sim::pipeline::{PipelineOptions, plan_mission};
     use sead_sim::plan::plan;
     use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, ValidScenario};
     use sead_sim::summary::Summary;
@@ -61,11 +77,45 @@ mod sead_sim_cli {
                 println!("{}", scenario::json_schema());
                 Ok(())
             }
-            Command::Plan { file } => {
-                let valid = match file {
-                    Some(file) => load(&file)?,
-                    None => validate_text(PAPER_SEAD_RON, PAPER_SEAD_NAME)?,
+            Command::Plan {
+                file,
+                step_s,
+                polyline_objective,
+            } => {
+                let valid = load_or_default(file.as_deref())?;
+                let options = PipelineOptions {
+                    simulation_step_s: step_s,
+                    swarm_objective: if polyline_objective {
+                        PathObjective::Polyline
+                    } else {
+                        PathObjective::DubinsChain
+                    },
                 };
+                let started = Instant::now();
+                match plan_mission(&valid, &options) {
+                    Ok(mission) => {
+                        print!("{mission}");
+                        println!("Planned in {:.2} s", started.elapsed().as_secs_f64());
+                        if mission.verified() {
+                            Ok(())
+                        } else {
+                            Err(ExitCode::FAILURE)
+                        }
+                    }
+                    Err(e) => {
+                        let mut message = format!("planning failed: {e}");
+                        let mut source = std::error::Error::source(&e);
+                        while let Some(cause) = source {
+                            message.push_str(&format!("\n  caused by: {cause}"));
+                            source = cause.source();
+                        }
+                        eprintln!("{:?}", Report::msg(message));
+                        Err(ExitCode::FAILURE)
+                    }
+                }
+            }
+            Command::Bounds { file } => {
+                let valid = load_or_default(file.as_deref())?;
                 match plan(&valid) {
                     Ok(p) => {
                         print!("{p}");
@@ -77,6 +127,13 @@ mod sead_sim_cli {
                     }
                 }
             }
+        }
+    }
+
+    fn load_or_default(file: Option<&Path>) -> Result<ValidScenario, ExitCode> {
+        match file {
+            Some(file) => load(file),
+            None => validate_text(PAPER_SEAD_RON, PAPER_SEAD_NAME),
         }
     }
 

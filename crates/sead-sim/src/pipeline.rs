@@ -26,9 +26,9 @@ use rayon::prelude::*;
 use sead_dubins::DubinsChain;
 use sead_geom::{Point2, Pose2, Primitive, Segment, Threat, ThreatField, angle};
 use sead_ppg::{
-    BiRrt, PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PpgError,
-    Rrt, RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt, SwarmPlannerConfig,
-    WaypointCount, ibats_ppg, ipso_ppg, path,
+    BiRrt, PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PpgError, Rrt,
+    RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt, SwarmPlannerConfig, WaypointCount,
+    ibats_ppg, ipso_ppg, path,
 };
 use sead_rendezvous::{ArrivalMode, Leg, RendezvousError, Schedule, coordinate};
 use sead_swarm::derive_rng;
@@ -48,12 +48,17 @@ pub const ARRIVAL_TOLERANCE_S: f64 = 1e-6;
 pub struct PipelineOptions {
     /// Time step of the flight simulation, seconds (default 0.5 s).
     pub simulation_step_s: f64,
+    /// What the swarm planners' fitness measures (default: the Dubins chain, so that the
+    /// smoothed path is the one kept threat-free; the paper's polyline is
+    /// [`PathObjective::Polyline`]).
+    pub swarm_objective: PathObjective,
 }
 
 impl Default for PipelineOptions {
     fn default() -> Self {
         Self {
             simulation_step_s: 0.5,
+            swarm_objective: PathObjective::DubinsChain,
         }
     }
 }
@@ -220,7 +225,11 @@ impl MissionPlan {
     /// Every verification passed and no simulated sample entered a threat.
     pub fn verified(&self) -> bool {
         self.checks.iter().all(UavCheck::passed)
-            && self.simulation.flights.iter().all(|f| f.samples_in_threat == 0)
+            && self
+                .simulation
+                .flights
+                .iter()
+                .all(|f| f.samples_in_threat == 0)
     }
 }
 
@@ -235,7 +244,10 @@ pub fn plan_mission(
     if !(options.simulation_step_s.is_finite() && options.simulation_step_s > 0.0) {
         return Err(PipelineError::InvalidOption {
             name: "simulation_step_s",
-            reason: format!("must be positive and finite, got {}", options.simulation_step_s),
+            reason: format!(
+                "must be positive and finite, got {}",
+                options.simulation_step_s
+            ),
         });
     }
     let base_field = ThreatField::new(scenario.threats().to_vec());
@@ -244,7 +256,7 @@ pub fn plan_mission(
     let paths = scenario
         .uavs()
         .par_iter()
-        .map(|uav| plan_uav(scenario, &base_field, uav, seed))
+        .map(|uav| plan_uav(scenario, options, &base_field, uav, seed))
         .collect::<Result<Vec<_>, _>>()?;
 
     let legs = scenario
@@ -269,12 +281,13 @@ pub fn plan_mission(
         .iter()
         .map(|u| u.safety_radius_m)
         .fold(0.0, f64::max);
-    let rendezvous_field = base_field
-        .with_margin(max_margin_m)
-        .map_err(|e| PipelineError::InvalidOption {
-            name: "safety_radius_m",
-            reason: e.to_string(),
-        })?;
+    let rendezvous_field =
+        base_field
+            .with_margin(max_margin_m)
+            .map_err(|e| PipelineError::InvalidOption {
+                name: "safety_radius_m",
+                reason: e.to_string(),
+            })?;
     let mode = arrival_mode(scenario);
     // The rendezvous stream is the one after every UAV's planning stream.
     let mut rng = derive_rng(seed, scenario.uavs().len() as u64);
@@ -319,11 +332,14 @@ fn arrival_mode(scenario: &ValidScenario) -> ArrivalMode {
     }
 }
 
-fn planner_for(scenario: &ValidScenario) -> Result<Box<dyn Planner>, PpgError> {
+fn planner_for(
+    scenario: &ValidScenario,
+    options: &PipelineOptions,
+) -> Result<Box<dyn Planner>, PpgError> {
     let settings = scenario.planner();
     let swarm_config = SwarmPlannerConfig {
         waypoints: WaypointCount::Fixed(settings.waypoints as usize),
-        objective: PathObjective::DubinsChain,
+        objective: options.swarm_objective,
         max_iterations: settings.iterations as usize,
         ..SwarmPlannerConfig::default()
     };
@@ -353,6 +369,7 @@ fn planner_for(scenario: &ValidScenario) -> Result<Box<dyn Planner>, PpgError> {
 
 fn plan_uav(
     scenario: &ValidScenario,
+    options: &PipelineOptions,
     base_field: &ThreatField,
     uav: &ValidUav,
     seed: u64,
@@ -362,7 +379,8 @@ fn plan_uav(
         planner: planner.to_owned(),
         source,
     };
-    let planner = planner_for(scenario).map_err(|e| planner_error("(configuration)", e))?;
+    let planner =
+        planner_for(scenario, options).map_err(|e| planner_error("(configuration)", e))?;
     let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
     let request = PlanRequest::new(uav.start, uav.goal, base_field, r_max_m)
@@ -379,11 +397,25 @@ fn plan_uav(
         });
     }
     let field = uav_field(scenario, uav);
-    let waypoints = prune_line_of_sight(&field, &outcome.waypoints);
-    let chain = path::smooth(&request, &waypoints).map_err(|e| PipelineError::Path {
-        uav_id: uav.uav_id.clone(),
-        message: e.to_string(),
-    })?;
+    let smooth = |points: &[Point2]| {
+        path::smooth(&request, points).map_err(|e| PipelineError::Path {
+            uav_id: uav.uav_id.clone(),
+            message: e.to_string(),
+        })
+    };
+    // Swarm waypoints are optimised for their chain: keep them. RRT nodes are shortened
+    // first; if the shortened chain enters a threat, the full node list is tried too.
+    let mut waypoints = outcome.waypoints.clone();
+    let mut chain = smooth(&waypoints)?;
+    if !scenario.planner().method.is_swarm() {
+        let pruned = prune_line_of_sight(&field, &outcome.waypoints);
+        let pruned_chain = smooth(&pruned)?;
+        if !path::chain_intersects(&field, &pruned_chain) || path::chain_intersects(&field, &chain)
+        {
+            waypoints = pruned;
+            chain = pruned_chain;
+        }
+    }
     if path::chain_intersects(&field, &chain) {
         return Err(PipelineError::SmoothedPathEntersThreat {
             uav_id: uav.uav_id.clone(),
@@ -438,8 +470,7 @@ fn verify(
     for pair in prims.windows(2) {
         max_gap_m = max_gap_m.max(pair[0].end_point().distance(pair[1].start_point()));
     }
-    let (start_error_m, end_error_m, end_heading_error_rad) = match (prims.first(), prims.last())
-    {
+    let (start_error_m, end_error_m, end_heading_error_rad) = match (prims.first(), prims.last()) {
         (Some(first), Some(last)) => {
             let end: Pose2 = last.pose_at(last.length_m());
             (
@@ -537,9 +568,8 @@ fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simul
     for i in 0..tracks.len() {
         for j in i + 1..tracks.len() {
             // Compare only while both are airborne (before either arrives).
-            let n = tracks[i].len().min(tracks[j].len());
-            for k in 0..n {
-                let d = tracks[i][k].distance(tracks[j][k]);
+            for (a, b) in tracks[i].iter().zip(&tracks[j]) {
+                let d = a.distance(*b);
                 if closest_approach.as_ref().is_none_or(|c| d < c.0) {
                     closest_approach = Some((
                         d,
@@ -621,7 +651,9 @@ fn maneuver_text(m: &sead_rendezvous::Maneuver) -> String {
     use sead_rendezvous::Maneuver;
     match m {
         Maneuver::SpeedControl { .. } => "speed".to_owned(),
-        Maneuver::Circling { loops, radius_m, .. } => {
+        Maneuver::Circling {
+            loops, radius_m, ..
+        } => {
             format!("circling x{loops} (r {:.0} m)", radius_m)
         }
         Maneuver::Detour { extra_length_m, .. } => {

@@ -64,6 +64,17 @@ fn plan_without_a_file_plans_the_embedded_paper_scenario() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("paper-sead"), "{stdout}");
     assert!(stdout.contains("U8"), "{stdout}");
+    assert!(
+        stdout.contains("Verification: every path is continuous, threat-free"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn bounds_prints_the_threat_free_dubins_windows() {
+    let out = sead(&["bounds"]);
+    assert!(out.status.success());
+    let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("common arrival time"), "{stdout}");
 }
 

@@ -7,6 +7,7 @@ mod cli;
 mod fixtures;
 mod format;
 mod invalid;
+mod pipeline;
 mod plan;
 mod props;
 

@@ -1,0 +1,129 @@
+//! The whole mission pipeline on the paper scenarios.
+
+use sead_geom::Primitive;
+use sead_ppg::PathObjective;
+use sead_sim::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
+use sead_sim::scenario::{self, PlannerMethod, ValidScenario};
+
+fn paper() -> ValidScenario {
+    scenario::paper_sead().unwrap().validate().unwrap()
+}
+
+fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+/// Every number of a plan that a result depends on, bit for bit.
+fn fingerprint(plan: &MissionPlan) -> Vec<u64> {
+    let mut bits = vec![plan.schedule.reference_s.to_bits()];
+    for (p, s) in plan.paths.iter().zip(&plan.schedule.uavs) {
+        bits.extend(
+            p.waypoints
+                .iter()
+                .flat_map(|w| [w.x.to_bits(), w.y.to_bits()]),
+        );
+        bits.push(s.speed_mps.to_bits());
+        bits.push(s.path.length_m().to_bits());
+        bits.extend(s.primitives().iter().map(|prim| match prim {
+            Primitive::Segment(seg) => seg.end.x.to_bits() ^ seg.end.y.to_bits(),
+            Primitive::Arc(a) => a.center.x.to_bits() ^ a.sweep_rad.to_bits(),
+        }));
+    }
+    bits
+}
+
+#[test]
+fn paper_mission_is_planned_verified_and_simulated() {
+    let plan = plan_mission(&paper(), &PipelineOptions::default()).unwrap();
+    assert_eq!(plan.paths.len(), 8);
+    assert!(plan.verified(), "{plan}");
+    // Everyone arrives at the ETA, which is the largest minimum flight time (Eq. 19).
+    let eta = plan.schedule.reference_s;
+    let largest_t_min = plan
+        .schedule
+        .uavs
+        .iter()
+        .zip(paper().uavs())
+        .map(|(s, u)| s.original_length_m / u.speed_max_mps)
+        .fold(0.0, f64::max);
+    assert!((eta - largest_t_min).abs() < 1e-9);
+    for (s, f) in plan.schedule.uavs.iter().zip(&plan.simulation.flights) {
+        assert!((s.arrival_s - eta).abs() < 1e-6);
+        assert_eq!(f.samples_in_threat, 0);
+        assert!(f.min_clearance_m >= 0.0);
+    }
+    for c in &plan.checks {
+        assert!(c.passed(), "{c:?}");
+        assert_eq!(c.exposure_m, 0.0);
+    }
+}
+
+#[test]
+fn same_seed_gives_bit_identical_missions_on_one_and_two_threads() {
+    let valid = paper();
+    let one = in_pool(1, || {
+        plan_mission(&valid, &PipelineOptions::default()).unwrap()
+    });
+    let two = in_pool(2, || {
+        plan_mission(&valid, &PipelineOptions::default()).unwrap()
+    });
+    assert_eq!(fingerprint(&one), fingerprint(&two));
+}
+
+#[test]
+fn another_seed_gives_another_mission() {
+    let mut s = scenario::paper_sead().unwrap();
+    s.planner.seed = 99;
+    let other = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    let base = plan_mission(&paper(), &PipelineOptions::default()).unwrap();
+    assert!(other.verified());
+    assert_ne!(fingerprint(&other), fingerprint(&base));
+}
+
+#[test]
+fn ipso_planner_also_gives_a_verified_mission() {
+    let mut s = scenario::paper_sead().unwrap();
+    s.planner.method = PlannerMethod::IpsoPpg;
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(plan.verified(), "{plan}");
+    assert!(plan.paths.iter().all(|p| p.planner == "IPSO-PPG"));
+}
+
+#[test]
+fn the_paper_polyline_objective_is_reported_when_smoothing_enters_a_threat() {
+    // With the paper's polyline fitness the smoothed path of some UAV enters a threat in this
+    // scenario; the pipeline must say so, naming the UAV, rather than fly it.
+    let options = PipelineOptions {
+        swarm_objective: PathObjective::Polyline,
+        ..PipelineOptions::default()
+    };
+    match plan_mission(&paper(), &options) {
+        Err(PipelineError::SmoothedPathEntersThreat {
+            uav_id, exposure_m, ..
+        }) => {
+            assert!(uav_id.starts_with('U'));
+            assert!(exposure_m > 0.0);
+        }
+        Ok(plan) => assert!(plan.verified(), "{plan}"),
+        Err(e) => panic!("unexpected error {e}"),
+    }
+}
+
+#[test]
+fn bad_simulation_step_is_a_typed_error() {
+    let options = PipelineOptions {
+        simulation_step_s: 0.0,
+        ..PipelineOptions::default()
+    };
+    assert!(matches!(
+        plan_mission(&paper(), &options),
+        Err(PipelineError::InvalidOption {
+            name: "simulation_step_s",
+            ..
+        })
+    ));
+}
