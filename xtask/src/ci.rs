@@ -24,7 +24,14 @@ fn cargo(args: &[&str]) -> anyhow::Result<()> {
 /// Runs the CI steps in order; stops at the first failure.
 pub fn run(_args: Args) -> anyhow::Result<()> {
     cargo(&["fmt", "--all", "--check"])?;
-    cargo(&["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])?;
+    cargo(&[
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ])?;
     cargo(&["test", "--workspace", "--all-targets"])?;
     cargo(&["test", "--workspace", "--doc"])?;
     // Examples are smoke tests: build them all, run each.

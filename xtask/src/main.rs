@@ -13,7 +13,10 @@ mod swarm_report;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "cargo xtask", about = "Development tasks for the sead workspace")]
+#[command(
+    name = "cargo xtask",
+    about = "Development tasks for the sead workspace"
+)]
 struct Cli {
     #[command(subcommand)]
     task: Task,
