@@ -1,5 +1,6 @@
 //! `cargo xtask ci`: exactly what CI runs.
 
+use std::path::Path;
 use std::process::Command;
 
 use anyhow::{Context, bail};
@@ -36,6 +37,36 @@ pub fn run(_args: Args) -> anyhow::Result<()> {
     cargo(&["test", "--workspace", "--doc"])?;
     // Examples are smoke tests: build them all, run each.
     cargo(&["build", "--workspace", "--examples"])?;
+    for (package, example) in examples()? {
+        cargo(&["run", "--quiet", "-p", &package, "--example", &example])?;
+    }
     println!("\nci: all steps passed");
     Ok(())
+}
+
+/// Every `crates/<package>/examples/<name>.rs`, sorted.
+fn examples() -> anyhow::Result<Vec<(String, String)>> {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("../crates");
+    let mut found = Vec::new();
+    for entry in
+        std::fs::read_dir(&crates).with_context(|| format!("reading {}", crates.display()))?
+    {
+        let dir = entry?.path();
+        let Some(package) = dir.file_name().and_then(|n| n.to_str()).map(str::to_owned) else {
+            continue;
+        };
+        let Ok(files) = std::fs::read_dir(dir.join("examples")) else {
+            continue;
+        };
+        for file in files {
+            let path = file?.path();
+            if path.extension().is_some_and(|e| e == "rs")
+                && let Some(stem) = path.file_stem().and_then(|s| s.to_str())
+            {
+                found.push((package.clone(), stem.to_owned()));
+            }
+        }
+    }
+    found.sort();
+    Ok(found)
 }

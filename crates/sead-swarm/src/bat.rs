@@ -402,65 +402,9 @@ impl BatCore {
     }
 }
 
-impl Method for Bat {
-    type State = BatState;
+delegate_method!(Bat, BatState, "Bat");
 
-    fn name(&self) -> &'static str {
-        "Bat"
-    }
-
-    fn population(&self) -> usize {
-        self.core.population
-    }
-
-    fn init<P: Problem + ?Sized>(
-        &self,
-        eval: &mut Evaluator<'_, P>,
-        rng: &mut SwarmRng,
-    ) -> Result<BatState, SwarmError> {
-        self.core.init(eval, rng)
-    }
-
-    fn step<P: Problem + ?Sized>(
-        &self,
-        state: &mut BatState,
-        eval: &mut Evaluator<'_, P>,
-        progress: Progress,
-        rng: &mut SwarmRng,
-    ) -> Result<(), SwarmError> {
-        self.core.step(state, eval, progress, rng)
-    }
-}
-
-impl Method for ImprovedBat {
-    type State = BatState;
-
-    fn name(&self) -> &'static str {
-        "IBat"
-    }
-
-    fn population(&self) -> usize {
-        self.core.population
-    }
-
-    fn init<P: Problem + ?Sized>(
-        &self,
-        eval: &mut Evaluator<'_, P>,
-        rng: &mut SwarmRng,
-    ) -> Result<BatState, SwarmError> {
-        self.core.init(eval, rng)
-    }
-
-    fn step<P: Problem + ?Sized>(
-        &self,
-        state: &mut BatState,
-        eval: &mut Evaluator<'_, P>,
-        progress: Progress,
-        rng: &mut SwarmRng,
-    ) -> Result<(), SwarmError> {
-        self.core.step(state, eval, progress, rng)
-    }
-}
+delegate_method!(ImprovedBat, BatState, "IBat");
 
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)] // index-based replays read like the equations

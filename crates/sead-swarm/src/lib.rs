@@ -42,6 +42,43 @@
 //! # Ok::<(), sead_swarm::SwarmError>(())
 //! ```
 
+/// `impl Method` for a population method whose work is done by a `core` field with
+/// `population`, `init` and `step` (the basic and improved variants share their core and
+/// differ only in its parameters).
+macro_rules! delegate_method {
+    ($method:ty, $state:ty, $name:literal) => {
+        impl Method for $method {
+            type State = $state;
+
+            fn name(&self) -> &'static str {
+                $name
+            }
+
+            fn population(&self) -> usize {
+                self.core.population
+            }
+
+            fn init<P: Problem + ?Sized>(
+                &self,
+                eval: &mut Evaluator<'_, P>,
+                rng: &mut SwarmRng,
+            ) -> Result<$state, SwarmError> {
+                self.core.init(eval, rng)
+            }
+
+            fn step<P: Problem + ?Sized>(
+                &self,
+                state: &mut $state,
+                eval: &mut Evaluator<'_, P>,
+                progress: Progress,
+                rng: &mut SwarmRng,
+            ) -> Result<(), SwarmError> {
+                self.core.step(state, eval, progress, rng)
+            }
+        }
+    };
+}
+
 mod bat;
 mod error;
 pub mod functions;

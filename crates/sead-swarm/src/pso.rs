@@ -481,65 +481,9 @@ impl PsoCore {
     }
 }
 
-impl Method for Pso {
-    type State = PsoState;
+delegate_method!(Pso, PsoState, "PSO");
 
-    fn name(&self) -> &'static str {
-        "PSO"
-    }
-
-    fn population(&self) -> usize {
-        self.core.population
-    }
-
-    fn init<P: Problem + ?Sized>(
-        &self,
-        eval: &mut Evaluator<'_, P>,
-        rng: &mut SwarmRng,
-    ) -> Result<PsoState, SwarmError> {
-        self.core.init(eval, rng)
-    }
-
-    fn step<P: Problem + ?Sized>(
-        &self,
-        state: &mut PsoState,
-        eval: &mut Evaluator<'_, P>,
-        progress: Progress,
-        rng: &mut SwarmRng,
-    ) -> Result<(), SwarmError> {
-        self.core.step(state, eval, progress, rng)
-    }
-}
-
-impl Method for ImprovedPso {
-    type State = PsoState;
-
-    fn name(&self) -> &'static str {
-        "IPSO"
-    }
-
-    fn population(&self) -> usize {
-        self.core.population
-    }
-
-    fn init<P: Problem + ?Sized>(
-        &self,
-        eval: &mut Evaluator<'_, P>,
-        rng: &mut SwarmRng,
-    ) -> Result<PsoState, SwarmError> {
-        self.core.init(eval, rng)
-    }
-
-    fn step<P: Problem + ?Sized>(
-        &self,
-        state: &mut PsoState,
-        eval: &mut Evaluator<'_, P>,
-        progress: Progress,
-        rng: &mut SwarmRng,
-    ) -> Result<(), SwarmError> {
-        self.core.step(state, eval, progress, rng)
-    }
-}
+delegate_method!(ImprovedPso, PsoState, "IPSO");
 
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)] // index-based replays read like the equations
