@@ -68,6 +68,9 @@ struct RunRecord {
     exposure_m: f64,
     length_m: f64,
     dubins_length_m: Option<f64>,
+    /// Dubins length after line-of-sight pruning of the waypoints (what `sead plan` flies for
+    /// the RRT family), metres.
+    dubins_pruned_length_m: Option<f64>,
     nodes: usize,
     tree_size: usize,
     evaluations: u64,
@@ -90,6 +93,7 @@ struct Row {
     length_worst_km: Option<f64>,
     dubins_mean_km: Option<f64>,
     dubins_of_best_km: Option<f64>,
+    dubins_pruned_mean_km: Option<f64>,
     nodes_mean: Option<f64>,
     time_mean_ms: f64,
     evaluations_mean: f64,
@@ -197,6 +201,7 @@ fn run_all(
 ) -> anyhow::Result<Vec<RunRecord>> {
     let req = PlanRequest::new(setup.start, setup.goal, &setup.field, setup.turn_radius_m)
         .with_safety_radius(setup.safety_radius_m);
+    let planning_field = req.planning_field()?;
     let jobs: Vec<(usize, usize)> = which
         .iter()
         .flat_map(|&k| (0..runs).map(move |r| (k, r)))
@@ -208,10 +213,14 @@ fn run_all(
             let planner = &planners[k];
             let out = planner.plan(&req, &mut rng)?;
             let exact = out.status.is_exact();
-            let dubins_length_m = if out.waypoints.len() >= 2 {
-                Some(path::smooth(&req, &out.waypoints)?.length_m())
+            let (dubins_length_m, dubins_pruned_length_m) = if out.waypoints.len() >= 2 {
+                let pruned = path::prune_line_of_sight(&planning_field, &out.waypoints);
+                (
+                    Some(path::smooth(&req, &out.waypoints)?.length_m()),
+                    Some(path::smooth(&req, &pruned)?.length_m()),
+                )
             } else {
-                None
+                (None, None)
             };
             let exposure_m = match out.status {
                 PlanStatus::Approximate { exposure_m } => exposure_m,
@@ -228,6 +237,7 @@ fn run_all(
                 exposure_m,
                 length_m: out.stats.length_m,
                 dubins_length_m,
+                dubins_pruned_length_m,
                 nodes: out.stats.nodes,
                 tree_size: out.stats.tree_size,
                 evaluations: out.stats.evaluations,
@@ -276,6 +286,12 @@ fn rows(records: &[RunRecord], names: &[String], budget: &dyn Fn(&str) -> String
                 length_worst_km: km.iter().copied().reduce(f64::max),
                 dubins_mean_km: mean(&dubins),
                 dubins_of_best_km: best.and_then(|b| b.dubins_length_m).map(|d| d / 1e3),
+                dubins_pruned_mean_km: mean(
+                    &ok.iter()
+                        .filter_map(|r| r.dubins_pruned_length_m)
+                        .map(|d| d / 1e3)
+                        .collect::<Vec<_>>(),
+                ),
                 nodes_mean: mean(&ok.iter().map(|r| r.nodes as f64).collect::<Vec<_>>()),
                 time_mean_ms: mean(&all.iter().map(|r| r.time_ms).collect::<Vec<_>>())
                     .unwrap_or(0.0),
@@ -292,13 +308,13 @@ fn markdown(title: &str, rows: &[Row]) -> String {
     let f = |v: Option<f64>, d: usize| v.map_or("-".to_owned(), |x| format!("{x:.d$}"));
     let mut s = format!("### {title}\n\n");
     s.push_str(
-        "| Planner | Budget | Length mean (km) | Std (km) | Best (km) | Worst (km) | Dubins mean (km) | Dubins of best (km) | Nodes | Time (ms) | Success | Evaluations |\n",
+        "| Planner | Budget | Length mean (km) | Std (km) | Best (km) | Worst (km) | Dubins mean (km) | Dubins of best (km) | Dubins pruned mean (km) | Nodes | Time (ms) | Success | Evaluations |\n",
     );
-    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {}/{} ({:.0} %) | {:.0} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {}/{} ({:.0} %) | {:.0} |",
             r.planner,
             r.budget,
             f(r.length_mean_km, 3),
@@ -307,6 +323,7 @@ fn markdown(title: &str, rows: &[Row]) -> String {
             f(r.length_worst_km, 3),
             f(r.dubins_mean_km, 3),
             f(r.dubins_of_best_km, 3),
+            f(r.dubins_pruned_mean_km, 3),
             f(r.nodes_mean, 1),
             r.time_mean_ms,
             r.successes,

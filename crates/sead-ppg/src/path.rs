@@ -240,3 +240,47 @@ pub fn free_space_connected(
     }
     false
 }
+
+/// Greedy line-of-sight shortening of a waypoint path: from each kept point, jump to the farthest later point
+/// the straight segment to which clears `field` (exact). Start and goal are kept; a path
+/// that was threat-free stays threat-free.
+///
+/// RRT paths have a node every step (0.15 km); a Dubins chain through them at a turn radius
+/// of several hundred metres loops at almost every node. Pruning first keeps the path
+/// threat-free and makes it flyable at a realistic length.
+///
+/// ```
+/// use sead_geom::{Point2, ThreatField, ThreatSpec};
+/// use sead_ppg::path::{polyline_intersects, prune_line_of_sight};
+/// let field = ThreatField::from_specs(
+///     &[ThreatSpec::Circle { center_m: [500.0, 0.0], radius_m: 200.0 }],
+///     0.0,
+/// )
+/// .unwrap();
+/// let path: Vec<Point2> = [(0.0, 0.0), (0.0, 300.0), (250.0, 300.0), (500.0, 300.0),
+///     (750.0, 300.0), (1000.0, 0.0)].into_iter().map(Point2::from).collect();
+/// let pruned = prune_line_of_sight(&field, &path);
+/// assert!(pruned.len() < path.len());
+/// assert_eq!((pruned.first(), pruned.last()), (path.first(), path.last()));
+/// assert!(!polyline_intersects(&field, &pruned));
+/// ```
+pub fn prune_line_of_sight(field: &ThreatField, points: &[Point2]) -> Vec<Point2> {
+    let Some(&first) = points.first() else {
+        return Vec::new();
+    };
+    let mut kept = vec![first];
+    let mut i = 0;
+    while i + 1 < points.len() {
+        let mut next = i + 1;
+        for j in (i + 2..points.len()).rev() {
+            let seg = Primitive::Segment(Segment::new(points[i], points[j]));
+            if !field.intersects(&seg) {
+                next = j;
+                break;
+            }
+        }
+        kept.push(points[next]);
+        i = next;
+    }
+    kept
+}

@@ -24,7 +24,7 @@ use std::fmt;
 
 use rayon::prelude::*;
 use sead_dubins::DubinsChain;
-use sead_geom::{Point2, Pose2, Primitive, Segment, Threat, ThreatField, angle};
+use sead_geom::{Point2, Pose2, Primitive, Threat, ThreatField, angle};
 use sead_ppg::{
     BiRrt, PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PpgError, Rrt,
     RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt, SwarmPlannerConfig, WaypointCount,
@@ -408,7 +408,7 @@ fn plan_uav(
     let mut waypoints = outcome.waypoints.clone();
     let mut chain = smooth(&waypoints)?;
     if !scenario.planner().method.is_swarm() {
-        let pruned = prune_line_of_sight(&field, &outcome.waypoints);
+        let pruned = path::prune_line_of_sight(&field, &outcome.waypoints);
         let pruned_chain = smooth(&pruned)?;
         if !path::chain_intersects(&field, &pruned_chain) || path::chain_intersects(&field, &chain)
         {
@@ -432,30 +432,6 @@ fn plan_uav(
         chain,
         r_max_m,
     })
-}
-
-/// Greedy line-of-sight shortening: from each kept point, jump to the farthest later point
-/// the straight segment to which clears `field` (exact). Start and goal are kept; a path
-/// that was threat-free stays threat-free.
-pub fn prune_line_of_sight(field: &ThreatField, points: &[Point2]) -> Vec<Point2> {
-    let Some(&first) = points.first() else {
-        return Vec::new();
-    };
-    let mut kept = vec![first];
-    let mut i = 0;
-    while i + 1 < points.len() {
-        let mut next = i + 1;
-        for j in (i + 2..points.len()).rev() {
-            let seg = Primitive::Segment(Segment::new(points[i], points[j]));
-            if !field.intersects(&seg) {
-                next = j;
-                break;
-            }
-        }
-        kept.push(points[next]);
-        i = next;
-    }
-    kept
 }
 
 /// Checks one UAV's final path from its primitives alone.
@@ -659,35 +635,5 @@ fn maneuver_text(m: &sead_rendezvous::Maneuver) -> String {
         Maneuver::Detour { extra_length_m, .. } => {
             format!("detour +{:.3} km", extra_length_m / 1000.0)
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn pruning_keeps_ends_and_stays_threat_free() {
-        let field = ThreatField::from_specs(
-            &[sead_geom::ThreatSpec::Circle {
-                center_m: [500.0, 0.0],
-                radius_m: 200.0,
-            }],
-            0.0,
-        )
-        .unwrap();
-        let points: Vec<Point2> = vec![
-            Point2::new(0.0, 0.0),
-            Point2::new(0.0, 300.0),
-            Point2::new(250.0, 300.0),
-            Point2::new(500.0, 300.0),
-            Point2::new(750.0, 300.0),
-            Point2::new(1000.0, 0.0),
-        ];
-        let pruned = prune_line_of_sight(&field, &points);
-        assert_eq!(pruned.first(), points.first());
-        assert_eq!(pruned.last(), points.last());
-        assert!(pruned.len() < points.len());
-        assert!(!path::polyline_intersects(&field, &pruned));
     }
 }
