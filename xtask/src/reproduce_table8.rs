@@ -2,7 +2,7 @@
 //! on the paper's Table 8 Dubins path lengths.
 //!
 //! The UAV attributes are the team's reconstruction of the lost Table 5
-//! (`notes/uav-table.md`); Table 8 has no geometry, so each UAV flies a synthetic
+//! (the reconstructed Table 5, also used by `crates/sead-sim/scenarios/paper-sead.ron`); Table 8 has no geometry, so each UAV flies a synthetic
 //! straight-ish path of exactly its DPL (`sead_rendezvous::paper::synthetic_path`: a left
 //! arc of 0.25 rad at r_max, a straight, a right arc of 0.25 rad), on which the loops and the
 //! detour are real geometry. No threats.
@@ -38,7 +38,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         args.seed
     );
     println!(
-        "UAV attributes: notes/uav-table.md (reconstruction); paths: synthetic, exactly the DPL long"
+        "UAV attributes: the reconstructed Table 5 (as in paper-sead.ron); paths: synthetic, exactly the DPL long"
     );
     println!(
         "ETA = {:.3} s (paper: 279.101 s), set by {} ({:.3} km at {} m/s)\n",

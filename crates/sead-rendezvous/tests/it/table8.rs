@@ -1,4 +1,4 @@
-//! Paper Sec. 6.2.4, Table 8 on the reconstructed UAV attributes (notes/uav-table.md).
+//! Paper Sec. 6.2.4, Table 8 on the reconstructed UAV attributes (the reconstructed Table 5, as in paper-sead.ron).
 
 use core::f64::consts::TAU;
 
