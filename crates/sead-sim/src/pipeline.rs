@@ -253,10 +253,14 @@ pub fn plan_mission(
     let base_field = ThreatField::new(scenario.threats().to_vec());
     let seed = scenario.planner().seed;
 
+    // Collect every outcome first so that the error reported is the first UAV's in scenario
+    // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
     let paths = scenario
         .uavs()
         .par_iter()
         .map(|uav| plan_uav(scenario, options, &base_field, uav, seed))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
 
     let legs = scenario

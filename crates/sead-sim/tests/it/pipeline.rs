@@ -95,20 +95,25 @@ fn ipso_planner_also_gives_a_verified_mission() {
 
 #[test]
 fn the_paper_polyline_objective_is_reported_when_smoothing_enters_a_threat() {
-    // With the paper's polyline fitness the smoothed path of some UAV enters a threat in this
-    // scenario; the pipeline must say so, naming the UAV, rather than fly it.
+    // With the paper's polyline fitness the smoothed path of U1 (seed 1) enters a threat in
+    // this scenario; the pipeline must say so, naming the UAV, rather than fly it.
     let options = PipelineOptions {
         swarm_objective: PathObjective::Polyline,
         ..PipelineOptions::default()
     };
+    let two_threads = in_pool(2, || plan_mission(&paper(), &options));
     match plan_mission(&paper(), &options) {
         Err(PipelineError::SmoothedPathEntersThreat {
             uav_id, exposure_m, ..
         }) => {
-            assert!(uav_id.starts_with('U'));
+            assert_eq!(uav_id, "U1", "the first failing UAV in scenario order");
             assert!(exposure_m > 0.0);
+            assert!(
+                matches!(two_threads, Err(PipelineError::SmoothedPathEntersThreat { uav_id: ref u, .. }) if u == "U1"),
+                "same error on two threads"
+            );
         }
-        Ok(plan) => assert!(plan.verified(), "{plan}"),
+        Ok(plan) => panic!("expected the smoothed path to enter a threat:\n{plan}"),
         Err(e) => panic!("unexpected error {e}"),
     }
 }
