@@ -1,7 +1,7 @@
-//! The mission plan of a checked scenario: what `sead plan` prints.
+//! The threat-free bound of a checked scenario: what `sead bounds` prints (`sead plan` runs
+//! the real pipeline, [`crate::pipeline`]).
 //!
-//! Until the planning pipeline (sead-ppg, sead-dubins, sead-rendezvous) is wired in, the
-//! plan is the threat-free bound: per UAV the straight distance from start to rendezvous
+//! The bound is: per UAV the straight distance from start to rendezvous
 //! point, the shortest Dubins path between the start pose and the goal pose (terminal attack
 //! heading) at `r_max = v_max / omega` ignoring threats, the flight-time window
 //! `[D / v_max, D / v_min]` over that Dubins length (paper Eq. (19)), and the common arrival
