@@ -40,6 +40,9 @@ pub fn run(_args: Args) -> anyhow::Result<()> {
     for (package, example) in examples()? {
         cargo(&["run", "--quiet", "-p", &package, "--example", &example])?;
     }
+    // Refactors keep behaviour: the user-visible outputs are held byte for byte.
+    println!("\n==> golden outputs");
+    crate::golden::run(crate::golden::Args { bless: false })?;
     println!("\nci: all steps passed");
     Ok(())
 }

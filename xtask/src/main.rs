@@ -4,6 +4,7 @@
 #![allow(clippy::print_stdout)]
 
 mod ci;
+mod golden;
 mod reproduce_maneuvers;
 mod reproduce_table2;
 mod reproduce_table3;
@@ -26,6 +27,8 @@ struct Cli {
 enum Task {
     /// Run what CI runs: fmt check, clippy, all tests (doc and property tests included), examples.
     Ci(ci::Args),
+    /// Compare `sead plan` and the paper reproductions with fixtures/golden/ (`--bless` rewrites them).
+    Golden(golden::Args),
     /// Print the paper's Table 2 (six Dubins words, corrected) and the Sec. 3.2 chain example.
     ReproduceTable2(reproduce_table2::Args),
     /// Run the six planners of Table 3 on the Sec. 6.1 scenario; print tables, write JSON and SVG.
@@ -41,6 +44,7 @@ enum Task {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Ci(args) => ci::run(args),
+        Task::Golden(args) => golden::run(args),
         Task::ReproduceTable2(args) => reproduce_table2::run(args),
         Task::ReproduceTable3(args) => reproduce_table3::run(args),
         Task::ReproduceManeuvers(args) => reproduce_maneuvers::run(args),
