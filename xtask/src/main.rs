@@ -5,6 +5,8 @@
 
 mod ci;
 mod golden;
+#[cfg(test)]
+mod repo_checks;
 mod reproduce_maneuvers;
 mod reproduce_table2;
 mod reproduce_table3;

@@ -24,7 +24,8 @@ pub const TABLE2_PRINTED_KM: [(crate::Word, f64); 6] = [
 ];
 
 /// Table 2's lengths from standard Dubins geometry, km, in [`crate::Word::ALL`] order
-/// (recomputed independently, NOTES.md; pinned by the tests to 1e-5 km).
+/// (recomputed independently, see docs/paper-notes.md, "Erratum 1: Table 2"; pinned by the
+/// tests to 1e-5 km).
 pub const TABLE2_CORRECT_KM: [(crate::Word, f64); 6] = [
     (crate::Word::LSL, 5.70925),
     (crate::Word::LSR, 3.19621),

@@ -1,8 +1,9 @@
 //! The paper's worked examples as data: the Sec. 5.4 maneuver case and the Table 8 legs.
 //!
 //! Table 8 gives only Dubins path lengths (DPL); the UAV attributes (the lost Table 5) are
-//! the team's reconstruction (the reconstructed Table 5 of `sead-sim`'s paper-sead.ron, consistent with NOTES.md's inferences),
-//! and the paths are synthetic: see [`synthetic_path`].
+//! the team's reconstruction (the reconstructed Table 5 of `sead-sim`'s paper-sead.ron,
+//! derived in docs/paper-notes.md, "Reconstruction 1: the UAV table (lost Table 5)"), and the
+//! paths are synthetic: see [`synthetic_path`].
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 

@@ -1,11 +1,12 @@
-//! Paper Sec. 3.2, Table 2 (with the LSL / RSR misprint corrected, NOTES.md).
+//! Paper Sec. 3.2, Table 2 (with the LSL / RSR misprint corrected: docs/paper-notes.md,
+//! "Erratum 1: Table 2").
 
 use sead_dubins::{DubinsPath, Word};
 
 use crate::table2_query;
 
-/// Corrected Table 2, km, in `Word::ALL` order (NOTES.md), written out here so that the test
-/// does not trust the crate's own constant.
+/// Corrected Table 2, km, in `Word::ALL` order (docs/paper-notes.md), written out here so
+/// that the test does not trust the crate's own constant.
 const TABLE2_KM: [(Word, f64); 6] = [
     (Word::LSL, 5.70925),
     (Word::LSR, 3.19621),

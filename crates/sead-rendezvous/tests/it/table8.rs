@@ -71,7 +71,7 @@ fn table8_strategies_match_the_paper() {
         assert!((u3.added_length_m() - TAU * 850.0).abs() < 1e-6);
         assert!((u3.added_length_m() / 1000.0 - 5.341).abs() < 0.0005);
         assert!((u3.speed_mps - 76.05).abs() < 0.005, "{}", u3.speed_mps);
-        // U4 at 80 m/s; the others at D / ETA (NOTES.md).
+        // U4 at 80 m/s; the others at D / ETA (docs/paper-notes.md, Reconstruction 1).
         let expect = [
             (1, 55.86),
             (3, 80.0),

@@ -1,5 +1,6 @@
-//! The paper fixtures: Table 7 as printed, the agreed UAV table (NOTES.md inferences from
-//! Table 8), and the threat layout rules the fixture header promises.
+//! The paper fixtures: Table 7 as printed, the agreed UAV table (inferred from Table 8 in
+//! docs/paper-notes.md, Reconstruction 1), and the threat layout rules the fixture header
+//! promises (Reconstruction 3 there).
 
 use sead_geom::{Point2, Primitive, Segment, Threat, ThreatKind};
 use sead_sim::scenario::{
@@ -90,7 +91,7 @@ fn uav_attributes_are_the_agreed_table() {
 
 #[test]
 fn table8_dpls_with_these_speeds_give_the_papers_control_ways() {
-    // NOTES.md: ETA = max T_min = U4's 22.328 km / 80 m/s = 279.10 s; U1 and U3 cannot
+    // docs/paper-notes.md: ETA = max T_min = U4's 22.328 km / 80 m/s = 279.10 s; U1 and U3 cannot
     // stretch their time to it (path control), the others can (speed control).
     let s = sead();
     let t_min: Vec<f64> = UAV_TABLE
