@@ -11,6 +11,8 @@
 //!   UAV's waypoints planned in parallel, Dubins smoothing at `r_max`, the cooperative
 //!   rendezvous, then an independent verification and a time-stepped flight simulation.
 //! - [`plan`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
+//! - [`chart`]: the mission's charts (time windows, speeds, DPL, ETA error, convergence) as
+//!   SVG text with vector-drawn labels.
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -30,11 +32,15 @@
 //! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
+pub mod chart;
 pub mod error;
+pub mod outputs;
 pub mod pipeline;
 pub mod plan;
+pub mod report;
 pub mod scenario;
 pub mod summary;
+pub mod trajectory;
 
 pub use error::{Problem, ProblemKind, ScenarioError, ValidationErrors};
 

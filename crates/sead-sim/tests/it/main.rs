@@ -3,6 +3,7 @@
 // Helpers outside #[test] functions unwrap too: a failure there is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod charts;
 mod cli;
 mod fixtures;
 mod format;
@@ -10,6 +11,8 @@ mod invalid;
 mod pipeline;
 mod plan;
 mod props;
+mod raster;
+mod report;
 
 use std::path::PathBuf;
 

@@ -1,0 +1,506 @@
+//! The mission report: everything `sead plan` computed, in a versioned JSON format.
+//!
+//! A [`Report`] holds the scenario as it was read (and its SHA-256), the settings and seed
+//! used, per UAV the waypoints, the flown path as primitives with their start times, the
+//! maneuver, the speed profile, the path length (DPL) before and after the rendezvous, the
+//! arrival time and error, the smallest threat clearance and where it occurs, the
+//! verification; then the closest approach of every pair of UAVs and the planning
+//! statistics. `sead schema --report` prints its JSON schema ([`json_schema`]).
+//!
+//! The file is deterministic: the same scenario and seed give the same bytes on any number
+//! of threads. Fields are written in the order of the structs below, numbers in serde_json's
+//! shortest round-trip form, and nothing measured by a clock is included (wall-clock times
+//! go to `timings.json`, [`Timings`]).
+//!
+//! Units are in the field names: metres (`_m`), seconds (`_s`), metres per second (`_mps`),
+//! radians (`_rad`) counter-clockwise from +x, radians per second (`_radps`).
+
+mod build;
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+pub use build::{ReportInput, report_from_plan};
+
+use crate::scenario::{PlannerSettings, Scenario};
+
+/// The version of the report format written by this crate. It changes when a field is
+/// removed or changes meaning; readers reject other versions.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// The report of one planned mission (`report.json`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct Report {
+    /// The version of this format, [`FORMAT_VERSION`].
+    pub format_version: u32,
+    /// The program that wrote the report.
+    pub generator: Generator,
+    /// The scenario planned, as read.
+    pub scenario: ScenarioEcho,
+    /// The settings used (the scenario's planner settings after command-line overrides).
+    pub settings: RunSettings,
+    /// The mission's outcome.
+    pub outcome: Outcome,
+    /// One entry per UAV, in scenario order.
+    pub uavs: Vec<UavReport>,
+    /// The closest approach of every pair of UAVs while both fly, in scenario order of the
+    /// pairs (U1-U2, U1-U3, ..., U2-U3, ...).
+    pub closest_approaches: Vec<ClosestApproach>,
+    /// Totals of the planning statistics over the UAVs.
+    pub statistics: PlanningStatistics,
+}
+
+/// The program that wrote a report.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct Generator {
+    /// The program (`sead`).
+    pub name: String,
+    /// Its version (the sead-sim crate's).
+    pub version: String,
+}
+
+impl Generator {
+    /// This crate, as the writer of a report.
+    pub fn this_crate() -> Self {
+        Self {
+            name: "sead".to_owned(),
+            version: env!("CARGO_PKG_VERSION").to_owned(),
+        }
+    }
+}
+
+/// The scenario as read, and how to recognise it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ScenarioEcho {
+    /// The file name the scenario was read from (no directory), or `<embedded>/...`.
+    pub source: String,
+    /// SHA-256, lowercase hex, of the scenario's canonical text: the compact JSON of
+    /// `scenario` (fields in format order, no spaces), as [`scenario_sha256`] computes it.
+    pub sha256: String,
+    /// The scenario, field by field as in a scenario file (before command-line overrides).
+    pub scenario: Scenario,
+}
+
+/// SHA-256 (lowercase hex) of the canonical text of `scenario`: its compact JSON.
+pub fn scenario_sha256(scenario: &Scenario) -> String {
+    let canonical = serde_json::to_string(scenario).unwrap_or_default();
+    let digest = Sha256::digest(canonical.as_bytes());
+    let mut hex = String::with_capacity(64);
+    for byte in digest {
+        hex.push_str(&format!("{byte:02x}"));
+    }
+    hex
+}
+
+/// The settings a mission was planned with.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct RunSettings {
+    /// The planner settings used (the scenario's, after the overrides below); `seed` is the
+    /// master seed of every random stream.
+    pub planner: PlannerSettings,
+    /// The planner's display name (e.g. `IBats-PPG`).
+    pub planner_name: String,
+    /// What the swarm planners' fitness measured.
+    pub swarm_objective: SwarmObjective,
+    /// Time step of the flight simulation and of `trajectory.csv`, seconds.
+    pub simulation_step_s: f64,
+    /// The command-line options that replaced a scenario value, in the order given.
+    pub overrides: Vec<Override>,
+}
+
+/// What the swarm planners' fitness measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SwarmObjective {
+    /// The length of the smoothed Dubins chain and its exact threat intrusion.
+    DubinsChain,
+    /// The waypoint polyline, as in the paper (Eq. 15).
+    Polyline,
+}
+
+/// A scenario value replaced on the command line.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+pub struct Override {
+    /// The option, e.g. `--seed`.
+    pub option: String,
+    /// The value given.
+    pub value: String,
+}
+
+/// The mission's outcome.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct Outcome {
+    /// Every verification check held and no simulated sample entered a threat.
+    pub verified: bool,
+    /// The common reference time: the ETA (simultaneous arrival, paper Eq. 19) or the
+    /// sequential reference, seconds.
+    pub reference_time_s: f64,
+    /// Largest absolute ETA error over the UAVs, seconds.
+    pub max_eta_error_s: f64,
+    /// Smallest clearance of any simulated sample to any threat (inflated by the UAV's
+    /// safety radius), metres; `null` without threats.
+    pub min_clearance_m: Option<f64>,
+    /// Simulated samples over every UAV.
+    pub samples: usize,
+    /// Simulated samples inside a threat (0 for a verified mission).
+    pub samples_in_threat: usize,
+}
+
+/// A point in the local frame, metres.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct PointReport {
+    /// East, metres.
+    pub x_m: f64,
+    /// North, metres.
+    pub y_m: f64,
+}
+
+/// A pose: a point and a heading.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct PoseReport {
+    /// East, metres.
+    pub x_m: f64,
+    /// North, metres.
+    pub y_m: f64,
+    /// Heading, radians counter-clockwise from +x (east).
+    pub heading_rad: f64,
+}
+
+/// One UAV's plan, flight and checks.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct UavReport {
+    /// The UAV.
+    pub uav_id: String,
+    /// The target it attacks.
+    pub target_id: String,
+    /// Speed range and turn rate.
+    pub airframe: AirframeReport,
+    /// The start pose.
+    pub start: PoseReport,
+    /// The rendezvous point and the terminal attack heading.
+    pub rendezvous: PoseReport,
+    /// The planner's waypoints after pruning, start and goal included.
+    pub waypoints: Vec<PointReport>,
+    /// Length of the waypoint polyline, metres.
+    pub polyline_length_m: f64,
+    /// Dubins path length before the rendezvous (the smoothed path at `r_max`), metres.
+    pub dpl_before_m: f64,
+    /// Length of the path flown after the rendezvous maneuver, metres.
+    pub dpl_after_m: f64,
+    /// Arrival window of the path before the maneuver: `[DPL / v_max, DPL / v_min]`.
+    pub time_window: TimeWindowReport,
+    /// What the UAV does to arrive on time.
+    pub maneuver: ManeuverReport,
+    /// Speed along the flight: consecutive sections covering `[0, arrival_s]`.
+    pub speed_profile: Vec<SpeedSection>,
+    /// The flown path: segments and arcs in flight order, each with its start time.
+    pub path: Vec<PathPiece>,
+    /// When it must arrive, seconds.
+    pub target_arrival_s: f64,
+    /// When it arrives, seconds.
+    pub arrival_s: f64,
+    /// |arrival - target arrival|, seconds (paper Fig. 23).
+    pub eta_error_s: f64,
+    /// The smallest clearance to a threat over the simulated samples; `null` without threats.
+    pub min_clearance: Option<ClearanceReport>,
+    /// The independent verification of the flown path.
+    pub check: CheckReport,
+    /// Planning statistics.
+    pub statistics: UavStatistics,
+}
+
+/// Speed range and manoeuvrability of a UAV.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct AirframeReport {
+    /// Slowest speed, m/s.
+    pub speed_min_mps: f64,
+    /// Fastest speed, m/s.
+    pub speed_max_mps: f64,
+    /// Maximum turn rate, rad/s.
+    pub turn_rate_radps: f64,
+    /// Turn radius at the slowest speed, metres.
+    pub r_min_m: f64,
+    /// Turn radius at the fastest speed (used for planning), metres.
+    pub r_max_m: f64,
+    /// Clearance kept from every threat, metres.
+    pub safety_radius_m: f64,
+}
+
+/// An arrival window, seconds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct TimeWindowReport {
+    /// Earliest arrival, seconds.
+    pub t_min_s: f64,
+    /// Latest arrival by speed control alone, seconds.
+    pub t_max_s: f64,
+}
+
+/// A rendezvous maneuver (paper Sec. 5.2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ManeuverReport {
+    /// The original path at a constant speed (paper Eq. 20).
+    SpeedControl {
+        /// The speed, m/s.
+        speed_mps: f64,
+    },
+    /// Full circles inserted on the path (paper Eqs. 21, 24, 25).
+    Circling {
+        /// Number of full circles.
+        loops: u32,
+        /// Where the circles start, arc length along the original path, metres.
+        at_m: f64,
+        /// Where the circles start.
+        at: PointReport,
+        /// Radius of the circles, metres.
+        radius_m: f64,
+        /// `left` (counter-clockwise) or `right` (clockwise).
+        direction: TurnDirection,
+        /// The speed, m/s.
+        speed_mps: f64,
+        /// Length added, metres.
+        extra_length_m: f64,
+    },
+    /// A section of the path replaced by a detour through a pose B (paper Eqs. 23, 26).
+    Detour {
+        /// Start of the replaced section, arc length along the original path, metres.
+        b1_m: f64,
+        /// End of the replaced section, arc length along the original path, metres.
+        b2_m: f64,
+        /// The detour pose B.
+        pose_b: PoseReport,
+        /// Length added, metres.
+        extra_length_m: f64,
+        /// The speed, m/s.
+        speed_mps: f64,
+    },
+}
+
+/// The sense of a turn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TurnDirection {
+    /// Counter-clockwise.
+    Left,
+    /// Clockwise.
+    Right,
+}
+
+/// A constant-speed section of a flight.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct SpeedSection {
+    /// Start, seconds after take-off.
+    pub from_s: f64,
+    /// End, seconds after take-off.
+    pub to_s: f64,
+    /// Speed, m/s.
+    pub speed_mps: f64,
+}
+
+/// One primitive of a flown path.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum PathPiece {
+    /// A straight segment.
+    Segment {
+        /// When the UAV enters it, seconds after take-off.
+        start_time_s: f64,
+        /// Length, metres.
+        length_m: f64,
+        /// First point.
+        start: PointReport,
+        /// Last point.
+        end: PointReport,
+    },
+    /// A circular arc: the points `center + radius_m * (cos a, sin a)` for `a` from
+    /// `start_angle_rad` to `start_angle_rad + sweep_rad`.
+    Arc {
+        /// When the UAV enters it, seconds after take-off.
+        start_time_s: f64,
+        /// Length, metres.
+        length_m: f64,
+        /// Centre of the circle.
+        center: PointReport,
+        /// Radius, metres.
+        radius_m: f64,
+        /// `left` (counter-clockwise, positive sweep) or `right`.
+        direction: TurnDirection,
+        /// Polar angle of the first point around the centre, radians from +x.
+        start_angle_rad: f64,
+        /// Signed angle swept, radians (positive counter-clockwise; may exceed 2 pi).
+        sweep_rad: f64,
+    },
+}
+
+/// Where a flight comes closest to a threat.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ClearanceReport {
+    /// Distance to the nearest threat inflated by the UAV's safety radius, metres
+    /// (negative inside).
+    pub distance_m: f64,
+    /// When, seconds after take-off (a simulated sample).
+    pub time_s: f64,
+    /// Where.
+    pub at: PointReport,
+}
+
+/// The independent verification of a flown path (from its primitives only).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct CheckReport {
+    /// Every check below holds within the pipeline's tolerances.
+    pub passed: bool,
+    /// Largest gap between consecutive primitives, metres.
+    pub max_gap_m: f64,
+    /// Distance of the path's first point from the start, metres.
+    pub start_error_m: f64,
+    /// Distance of the path's last point from the rendezvous point, metres.
+    pub end_error_m: f64,
+    /// |final heading - attack heading|, radians.
+    pub end_heading_error_rad: f64,
+    /// Length inside the threats (inflated by the safety radius), metres.
+    pub exposure_m: f64,
+    /// The speed lies in the UAV's range.
+    pub speed_in_range: bool,
+    /// Smallest arc radius minus the turn radius at the speed flown, metres (>= 0 is
+    /// flyable).
+    pub turn_radius_slack_m: f64,
+    /// |length / speed - target arrival|, seconds.
+    pub arrival_error_s: f64,
+    /// Simulated samples of this flight.
+    pub samples: usize,
+    /// Simulated samples inside a threat.
+    pub samples_in_threat: usize,
+}
+
+/// One UAV's planning statistics.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct UavStatistics {
+    /// The planner's display name.
+    pub planner: String,
+    /// Waypoints returned by the planner, start and goal included.
+    pub nodes: usize,
+    /// Vertices of the search tree(s) (RRT family; 0 for the swarm planners).
+    pub tree_size: usize,
+    /// Objective evaluations (swarm) or exact edge checks (RRT family).
+    pub evaluations: u64,
+    /// Swarm iterations, or RRT samples drawn.
+    pub iterations: usize,
+    /// Best fitness after the initialisation and after each iteration of the winning swarm
+    /// run (metres: path length plus threat penalty); empty for the RRT family; `null`
+    /// where no finite fitness was found yet.
+    pub best_fitness_per_iteration: Vec<Option<f64>>,
+}
+
+/// The closest approach of two UAVs, over the simulated samples where both fly.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ClosestApproach {
+    /// The first UAV (earlier in scenario order).
+    pub uav_a: String,
+    /// The second UAV.
+    pub uav_b: String,
+    /// Their distance, metres.
+    pub distance_m: f64,
+    /// When, seconds after take-off.
+    pub time_s: f64,
+    /// Where the first UAV is.
+    pub a_at: PointReport,
+    /// Where the second UAV is.
+    pub b_at: PointReport,
+}
+
+/// Planning statistics summed over the UAVs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct PlanningStatistics {
+    /// Objective evaluations or exact edge checks.
+    pub evaluations: u64,
+    /// Swarm iterations or RRT samples.
+    pub iterations: usize,
+    /// Rendezvous maneuver candidates tried.
+    pub maneuver_tries: u64,
+}
+
+/// Wall-clock times of a run (`timings.json`), kept apart from the deterministic report.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct Timings {
+    /// The version of this format, [`FORMAT_VERSION`].
+    pub format_version: u32,
+    /// The whole `plan_mission` call, seconds.
+    pub total_s: f64,
+    /// Per UAV (scenario order): its planner's time, seconds.
+    pub planning_s: Vec<UavTiming>,
+}
+
+/// One UAV's planning time.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct UavTiming {
+    /// The UAV.
+    pub uav_id: String,
+    /// Its planner's wall-clock time, seconds.
+    pub seconds: f64,
+}
+
+/// Why a report could not be read.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// The text is not a report.
+    #[error("not a sead report: {0}")]
+    Json(#[from] serde_json::Error),
+    /// The report was written in another format version.
+    #[error(
+        "report format version {found} is not supported (this sead reads version {FORMAT_VERSION})"
+    )]
+    Version {
+        /// The version found.
+        found: u64,
+    },
+}
+
+impl Report {
+    /// The report as pretty-printed JSON with a trailing newline: the bytes of
+    /// `report.json`.
+    pub fn to_json(&self) -> String {
+        to_pretty_json(self)
+    }
+
+    /// Reads a report written by [`Report::to_json`].
+    ///
+    /// # Errors
+    /// [`ReportError::Version`] for another format version, [`ReportError::Json`] for text
+    /// that is not a report.
+    pub fn from_json(text: &str) -> Result<Self, ReportError> {
+        #[derive(Deserialize)]
+        struct Versioned {
+            format_version: u64,
+        }
+        let version: Versioned = serde_json::from_str(text)?;
+        if version.format_version != u64::from(FORMAT_VERSION) {
+            return Err(ReportError::Version {
+                found: version.format_version,
+            });
+        }
+        Ok(serde_json::from_str(text)?)
+    }
+}
+
+impl Timings {
+    /// The timings as pretty-printed JSON with a trailing newline.
+    pub fn to_json(&self) -> String {
+        to_pretty_json(self)
+    }
+}
+
+fn to_pretty_json<T: Serialize>(value: &T) -> String {
+    // These types hold only strings, numbers, booleans and sequences: serialising them
+    // cannot fail (non-finite numbers are written as null).
+    let mut text = serde_json::to_string_pretty(value).unwrap_or_default();
+    text.push('\n');
+    text
+}
+
+/// The JSON schema of the report format (`sead schema --report`), pretty-printed with a
+/// trailing newline.
+pub fn json_schema() -> String {
+    to_pretty_json(&schemars::schema_for!(Report))
+}
