@@ -16,8 +16,8 @@ use anyhow::{Context, bail};
 use rayon::prelude::*;
 use sead_geom::{Point2, ThreatField, ThreatSpec};
 use sead_ppg::{
-    BiRrt, PlanRequest, PlanStatus, Planner, Rrt, RrtParams, RrtStar, RrtStarParams, SasParams,
-    SasRrt, SwarmPlannerConfig, WaypointCount, ibats_ppg, ipso_ppg, path,
+    PathObjective, PlanRequest, PlanStatus, Planner, PlannerConfig, PlannerKind, WaypointCount,
+    build_planner, path,
 };
 use serde::Serialize;
 
@@ -108,11 +108,9 @@ struct Setup {
     goal: sead_geom::Pose2,
     turn_radius_m: f64,
     safety_radius_m: f64,
-    waypoints: usize,
-    population: usize,
-    iterations: usize,
-    rrt: RrtParams,
-    sas: SasParams,
+    /// The six planners' settings at the paper's budget (the swarm planners' fitness is the
+    /// paper's polyline length).
+    config: PlannerConfig,
 }
 
 fn workspace_root() -> PathBuf {
@@ -135,24 +133,18 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
             .unwrap_or(valid.threats())
             .to_vec(),
     );
-    let planner = valid.planner();
     let area = valid.area();
-    let rrt = RrtParams {
-        step_m: planner.rrt.step_m,
-        goal_tolerance_m: planner.rrt.goal_tolerance_m,
-        max_iterations: planner.rrt.iterations as usize,
-        ..RrtParams::default()
-    };
-    let sas = SasParams {
-        min_step_m: planner.rrt.step_m,
-        max_step_m: planner.rrt.max_step_m,
-        ..SasParams::default()
-    };
-    let (population, iterations) = if args.quick {
-        (30, 20)
-    } else {
-        (planner.population as usize, planner.iterations as usize)
-    };
+    let mut config = sead_sim::pipeline::planner_config(valid.planner(), PathObjective::Polyline);
+    if let Some(waypoints) = args.waypoints {
+        config.swarm.waypoints = WaypointCount::Fixed(waypoints);
+    }
+    if args.auto_l {
+        config.swarm.waypoints = WaypointCount::Auto { min: 1, max: 6 };
+    }
+    if args.quick {
+        config.population = 30;
+        config.swarm.max_iterations = 20;
+    }
     Ok(Setup {
         name: valid.name().to_owned(),
         field,
@@ -162,32 +154,18 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
         goal: uav.goal,
         turn_radius_m: uav.r_max_m(),
         safety_radius_m: uav.safety_radius_m,
-        waypoints: args.waypoints.unwrap_or(planner.waypoints as usize),
-        population,
-        iterations,
-        rrt,
-        sas,
+        config,
     })
 }
 
-fn planners(setup: &Setup, auto_l: bool, rrt: RrtParams) -> anyhow::Result<Vec<Box<dyn Planner>>> {
-    let config = SwarmPlannerConfig {
-        waypoints: if auto_l {
-            WaypointCount::Auto { min: 1, max: 6 }
-        } else {
-            WaypointCount::Fixed(setup.waypoints)
-        },
-        max_iterations: setup.iterations,
-        ..SwarmPlannerConfig::default()
-    };
-    Ok(vec![
-        Box::new(ibats_ppg(setup.population, config.clone())?),
-        Box::new(ipso_ppg(setup.population, config)?),
-        Box::new(Rrt::new(rrt)?),
-        Box::new(BiRrt::new(rrt)?),
-        Box::new(SasRrt::new(rrt, setup.sas)?),
-        Box::new(RrtStar::new(rrt, RrtStarParams::default())?),
-    ])
+/// The six planners in Table 3 order, the RRT family with a budget of `rrt_samples`.
+fn planners(config: &PlannerConfig, rrt_samples: usize) -> anyhow::Result<Vec<Box<dyn Planner>>> {
+    let mut config = config.clone();
+    config.rrt.max_iterations = rrt_samples;
+    PlannerKind::ALL
+        .iter()
+        .map(|&kind| Ok(build_planner(kind, &config)?))
+        .collect()
 }
 
 /// Runs `planners[k]` for every k in `which`, `runs` times each, in parallel over runs.
@@ -526,7 +504,7 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
     std::fs::create_dir_all(&out_dir)
         .with_context(|| format!("cannot create {}", out_dir.display()))?;
 
-    let paper = planners(&setup, args.auto_l, setup.rrt)?;
+    let paper = planners(&setup.config, setup.config.rrt.max_iterations)?;
     let names: Vec<String> = paper.iter().map(|p| p.name().to_owned()).collect();
     println!(
         "reproduce-table3: scenario {}, {} threats, start ({:.1}, {:.1}) km, goal ({:.1}, {:.1}) km, r = {:.0} m, {} runs, seed {}, {} rayon threads",
@@ -551,11 +529,7 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
         args.seed,
     )?;
     let paper_s = t_paper.elapsed().as_secs_f64();
-    let large = planners(
-        &setup,
-        args.auto_l,
-        setup.rrt.with_max_iterations(large_budget),
-    )?;
+    let large = planners(&setup.config, large_budget)?;
     let t_large = Instant::now();
     let table2 = run_all(
         &setup,
@@ -569,19 +543,18 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
 
     let swarm_budget = format!(
         "N_P {} x {} it, L {}",
-        setup.population,
-        setup.iterations,
-        if args.auto_l {
-            "auto 1-6".to_owned()
-        } else {
-            setup.waypoints.to_string()
+        setup.config.population,
+        setup.config.swarm.max_iterations,
+        match setup.config.swarm.waypoints {
+            WaypointCount::Auto { min, max } => format!("auto {min}-{max}"),
+            WaypointCount::Fixed(l) => l.to_string(),
         }
     );
     let paper_budget = |n: &str| {
         if n.ends_with("PPG") {
             swarm_budget.clone()
         } else {
-            format!("{} samples", setup.rrt.max_iterations)
+            format!("{} samples", setup.config.rrt.max_iterations)
         }
     };
     let large_budget_label = |_: &str| format!("{large_budget} samples");

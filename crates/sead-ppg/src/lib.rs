@@ -13,6 +13,8 @@
 //!   penalty fitness of Eqs. (15)-(18) as a [`sead_swarm::Problem`].
 //! - [`Rrt`], [`BiRrt`] (BERRT), [`SasRrt`] and [`RrtStar`] with the paper's settings as
 //!   defaults; every edge is checked exactly against the threats.
+//! - [`PlannerKind`] names the six planners (the names scenario files use) and
+//!   [`build_planner`] builds any of them from one [`PlannerConfig`].
 //! - [`path`] has the shared checks: exact polyline exposure, Dubins smoothing
 //!   ([`path::smooth`]) and chain exposure, and a sound disconnection test.
 //!
@@ -50,6 +52,7 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
+mod kind;
 pub mod path;
 mod plan;
 mod problem;
@@ -62,6 +65,7 @@ mod swarm;
 pub struct ReadmeDoctests;
 
 pub use error::PpgError;
+pub use kind::{PlannerConfig, PlannerKind, build_planner};
 pub use path::SearchBox;
 pub use plan::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner};
 pub use problem::{FitnessTerms, PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};

@@ -26,14 +26,14 @@ use rayon::prelude::*;
 use sead_dubins::DubinsChain;
 use sead_geom::{Point2, Pose2, Primitive, Threat, ThreatField, angle};
 use sead_ppg::{
-    BiRrt, PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PpgError, Rrt,
-    RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt, SwarmPlannerConfig, WaypointCount,
-    ibats_ppg, ipso_ppg, path,
+    PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PlannerConfig,
+    PlannerKind, PpgError, RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount,
+    build_planner, path,
 };
 use sead_rendezvous::{ArrivalMode, Leg, RendezvousError, Schedule, coordinate};
 use sead_swarm::derive_rng;
 
-use crate::scenario::{self, PlannerMethod, ValidScenario, ValidUav};
+use crate::scenario::{self, PlannerSettings, ValidScenario, ValidUav};
 
 /// Positions closer than this are the same point (metres); headings within
 /// [`HEADING_TOLERANCE_RAD`] are the same heading.
@@ -67,7 +67,16 @@ impl Default for PipelineOptions {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PipelineError {
-    /// The planner rejected its configuration or the request.
+    /// The scenario's planner settings are rejected by the planner.
+    #[error("planner {} rejects its settings", kind.display_name())]
+    PlannerConfig {
+        /// The planner.
+        kind: PlannerKind,
+        /// The planner's error.
+        #[source]
+        source: PpgError,
+    },
+    /// The planner rejected the request.
     #[error("UAV {uav_id}: planner {planner} failed")]
     Planner {
         /// The UAV.
@@ -251,14 +260,24 @@ pub fn plan_mission(
         });
     }
     let base_field = ThreatField::new(scenario.threats().to_vec());
-    let seed = scenario.planner().seed;
+    let settings = scenario.planner();
+    let seed = settings.seed;
+    // Planners are immutable and Sync: one serves every UAV.
+    let planner = build_planner(
+        settings.method,
+        &planner_config(settings, options.swarm_objective),
+    )
+    .map_err(|source| PipelineError::PlannerConfig {
+        kind: settings.method,
+        source,
+    })?;
 
     // Collect every outcome first so that the error reported is the first UAV's in scenario
     // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
     let paths = scenario
         .uavs()
         .par_iter()
-        .map(|uav| plan_uav(scenario, options, &base_field, uav, seed))
+        .map(|uav| plan_uav(scenario, planner.as_ref(), &base_field, uav, seed))
         .collect::<Vec<_>>()
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
@@ -336,63 +355,53 @@ fn arrival_mode(scenario: &ValidScenario) -> ArrivalMode {
     }
 }
 
-fn planner_for(
-    scenario: &ValidScenario,
-    options: &PipelineOptions,
-) -> Result<Box<dyn Planner>, PpgError> {
-    let settings = scenario.planner();
-    let swarm_config = SwarmPlannerConfig {
-        waypoints: WaypointCount::Fixed(settings.waypoints as usize),
-        objective: options.swarm_objective,
-        max_iterations: settings.iterations as usize,
-        ..SwarmPlannerConfig::default()
-    };
-    let rrt = RrtParams {
-        step_m: settings.rrt.step_m,
-        goal_tolerance_m: settings.rrt.goal_tolerance_m,
-        max_iterations: settings.rrt.iterations as usize,
-        ..RrtParams::default()
-    };
-    let population = settings.population as usize;
-    Ok(match settings.method {
-        PlannerMethod::IbatsPpg => Box::new(ibats_ppg(population, swarm_config)?),
-        PlannerMethod::IpsoPpg => Box::new(ipso_ppg(population, swarm_config)?),
-        PlannerMethod::Rrt => Box::new(Rrt::new(rrt)?),
-        PlannerMethod::Berrt => Box::new(BiRrt::new(rrt)?),
-        PlannerMethod::SasRrt => Box::new(SasRrt::new(
-            rrt,
-            SasParams {
-                min_step_m: settings.rrt.step_m,
-                max_step_m: settings.rrt.max_step_m,
-                ..SasParams::default()
-            },
-        )?),
-        PlannerMethod::RrtStar => Box::new(RrtStar::new(rrt, RrtStarParams::default())?),
-    })
+/// The planner settings of a scenario as sead-ppg's [`PlannerConfig`]: the scenario's counts,
+/// steps and budgets, SAS-RRT's step range from `rrt.step_m` to `rrt.max_step_m`, the swarm
+/// planners' fitness measuring `swarm_objective`, every other setting at sead-ppg's default.
+pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective) -> PlannerConfig {
+    PlannerConfig {
+        population: settings.population as usize,
+        swarm: SwarmPlannerConfig {
+            waypoints: WaypointCount::Fixed(settings.waypoints as usize),
+            objective: swarm_objective,
+            max_iterations: settings.iterations as usize,
+            ..SwarmPlannerConfig::default()
+        },
+        rrt: RrtParams {
+            step_m: settings.rrt.step_m,
+            goal_tolerance_m: settings.rrt.goal_tolerance_m,
+            max_iterations: settings.rrt.iterations as usize,
+            ..RrtParams::default()
+        },
+        sas: SasParams {
+            min_step_m: settings.rrt.step_m,
+            max_step_m: settings.rrt.max_step_m,
+            ..SasParams::default()
+        },
+        rrt_star: RrtStarParams::default(),
+    }
 }
 
 fn plan_uav(
     scenario: &ValidScenario,
-    options: &PipelineOptions,
+    planner: &dyn Planner,
     base_field: &ThreatField,
     uav: &ValidUav,
     seed: u64,
 ) -> Result<UavPath, PipelineError> {
-    let planner_error = |planner: &str, source| PipelineError::Planner {
-        uav_id: uav.uav_id.clone(),
-        planner: planner.to_owned(),
-        source,
-    };
-    let planner =
-        planner_for(scenario, options).map_err(|e| planner_error("(configuration)", e))?;
     let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
     let request = PlanRequest::new(uav.start, uav.goal, base_field, r_max_m)
         .with_safety_radius(uav.safety_radius_m);
     let mut rng = derive_rng(seed, uav.index as u64);
-    let outcome: PlanOutcome = planner
-        .plan(&request, &mut rng)
-        .map_err(|e| planner_error(&name, e))?;
+    let outcome: PlanOutcome =
+        planner
+            .plan(&request, &mut rng)
+            .map_err(|source| PipelineError::Planner {
+                uav_id: uav.uav_id.clone(),
+                planner: name.clone(),
+                source,
+            })?;
     if !matches!(outcome.status, PlanStatus::Exact) {
         return Err(PipelineError::NoPath {
             uav_id: uav.uav_id.clone(),

@@ -2,8 +2,8 @@
 
 use sead_geom::{Point2, Pose2, ThreatField, ThreatSpec};
 use sead_ppg::{
-    BiRrt, PathObjective, Planner, Rrt, RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt,
-    SwarmPlannerConfig, WaypointCount, ibats_ppg, ipso_ppg,
+    PathObjective, Planner, PlannerConfig, PlannerKind, RrtParams, RrtStarParams,
+    SwarmPlannerConfig, WaypointCount, build_planner,
 };
 
 /// A 12 km crossing with four threats of the three shapes across the direct line.
@@ -43,32 +43,27 @@ pub fn crossing_goal() -> Pose2 {
     Pose2::new(11_500.0, 11_500.0, std::f64::consts::FRAC_PI_2)
 }
 
-/// Small-budget instances of the six planners (fast in the test profile).
+/// Small-budget instances of the six planners (fast in the test profile), in Table 3 order.
 pub fn six_planners(objective: PathObjective) -> Vec<Box<dyn Planner>> {
-    let config = SwarmPlannerConfig {
-        waypoints: WaypointCount::Auto { min: 2, max: 3 },
-        max_iterations: 40,
-        objective,
-        ..SwarmPlannerConfig::default()
+    let config = PlannerConfig {
+        population: 40,
+        swarm: SwarmPlannerConfig {
+            waypoints: WaypointCount::Auto { min: 2, max: 3 },
+            max_iterations: 40,
+            objective,
+            ..SwarmPlannerConfig::default()
+        },
+        rrt: RrtParams::default().with_max_iterations(6_000),
+        rrt_star: RrtStarParams {
+            stop_at_first_solution: true,
+            ..Default::default()
+        },
+        ..PlannerConfig::default()
     };
-    let rrt = RrtParams::default().with_max_iterations(6_000);
-    vec![
-        Box::new(ibats_ppg(40, config.clone()).unwrap()),
-        Box::new(ipso_ppg(40, config).unwrap()),
-        Box::new(Rrt::new(rrt).unwrap()),
-        Box::new(BiRrt::new(rrt).unwrap()),
-        Box::new(SasRrt::new(rrt, SasParams::default()).unwrap()),
-        Box::new(
-            RrtStar::new(
-                rrt,
-                RrtStarParams {
-                    stop_at_first_solution: true,
-                    ..Default::default()
-                },
-            )
-            .unwrap(),
-        ),
-    ]
+    PlannerKind::ALL
+        .iter()
+        .map(|&kind| build_planner(kind, &config).unwrap())
+        .collect()
 }
 
 /// Dense sampling of the polyline: no sample (every `step_m`) inside the field.

@@ -22,6 +22,8 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 pub use sead_geom::ThreatSpec;
+/// Which planner plans each UAV's waypoints: the scenario's `planner.method`.
+pub use sead_ppg::PlannerKind;
 pub use spans::{Location, SpanIndex};
 pub use validate::{ValidArea, ValidScenario, ValidTarget, ValidUav};
 
@@ -177,60 +179,12 @@ pub struct RendezvousSpec {
     pub attack_heading_rad: Option<f64>,
 }
 
-/// Which path-point generator plans each UAV's waypoints (paper Sec. 4, Sec. 6.1).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
-pub enum PlannerMethod {
-    /// SI-PPG with the improved Bat algorithm (the paper's choice for Sec. 6.2).
-    #[default]
-    IbatsPpg,
-    /// SI-PPG with improved particle swarm optimisation.
-    IpsoPpg,
-    /// Rapidly-exploring random tree.
-    Rrt,
-    /// Bidirectional extended RRT.
-    Berrt,
-    /// Self-adaptive step RRT.
-    SasRrt,
-    /// RRT* (asymptotically optimal RRT).
-    RrtStar,
-}
-
-impl PlannerMethod {
-    /// Every method, in the paper's Table 3 order.
-    pub const ALL: [PlannerMethod; 6] = [
-        PlannerMethod::IbatsPpg,
-        PlannerMethod::IpsoPpg,
-        PlannerMethod::Rrt,
-        PlannerMethod::Berrt,
-        PlannerMethod::SasRrt,
-        PlannerMethod::RrtStar,
-    ];
-
-    /// The method's name as written in scenario files, e.g. `IbatsPpg`.
-    pub fn name(self) -> &'static str {
-        match self {
-            PlannerMethod::IbatsPpg => "IbatsPpg",
-            PlannerMethod::IpsoPpg => "IpsoPpg",
-            PlannerMethod::Rrt => "Rrt",
-            PlannerMethod::Berrt => "Berrt",
-            PlannerMethod::SasRrt => "SasRrt",
-            PlannerMethod::RrtStar => "RrtStar",
-        }
-    }
-
-    /// The method is a swarm-based path point generator (uses `waypoints`, `population`,
-    /// `iterations`), not an RRT.
-    pub fn is_swarm(self) -> bool {
-        matches!(self, PlannerMethod::IbatsPpg | PlannerMethod::IpsoPpg)
-    }
-}
-
 /// Path planner settings. Defaults follow the paper's Sec. 6.1 experiment.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
     /// The planner (default `IbatsPpg`).
-    pub method: PlannerMethod,
+    pub method: PlannerKind,
     /// Number of intermediate waypoints L of a swarm individual (default 5, >= 1).
     pub waypoints: u32,
     /// Swarm population N_P (default 200, paper Sec. 6.1; >= 2).
@@ -246,7 +200,7 @@ pub struct PlannerSettings {
 impl Default for PlannerSettings {
     fn default() -> Self {
         Self {
-            method: PlannerMethod::default(),
+            method: PlannerKind::default(),
             waypoints: 5,
             population: 200,
             iterations: 100,

@@ -1,7 +1,7 @@
 //! The format itself: defaults, units, round trips, schema, locations.
 
 use sead_sim::scenario::{
-    ArrivalMode, PlannerMethod, PlannerSettings, RrtSettings, Scenario, paper_sead, parse_str,
+    ArrivalMode, PlannerKind, PlannerSettings, RrtSettings, Scenario, paper_sead, parse_str,
 };
 use sead_sim::{ProblemKind, ScenarioError};
 
@@ -27,7 +27,7 @@ fn omitted_sections_take_their_documented_defaults() {
     assert_eq!(s.arrival, ArrivalMode::Simultaneous);
     assert_eq!(s.origin, None);
     let p = &s.planner;
-    assert_eq!(p.method, PlannerMethod::IbatsPpg);
+    assert_eq!(p.method, PlannerKind::IbatsPpg);
     assert_eq!(
         (p.waypoints, p.population, p.iterations, p.seed),
         (5, 200, 100, 1)
@@ -65,7 +65,7 @@ fn partial_planner_settings_keep_the_other_defaults() {
         "    planner: (method: SasRrt, rrt: (max_step_m: 400.0)),\n    targets:",
     );
     let s = parse_str(&text, "p.ron").unwrap();
-    assert_eq!(s.planner.method, PlannerMethod::SasRrt);
+    assert_eq!(s.planner.method, PlannerKind::SasRrt);
     assert_eq!(s.planner.population, 200);
     assert_eq!(s.planner.rrt.max_step_m, 400.0);
     assert_eq!(s.planner.rrt.step_m, 150.0);
@@ -73,7 +73,7 @@ fn partial_planner_settings_keep_the_other_defaults() {
 
 #[test]
 fn every_planner_method_parses_by_name() {
-    for m in PlannerMethod::ALL {
+    for m in PlannerKind::ALL {
         let text = MINIMAL.replace(
             "    targets:",
             &format!("    planner: (method: {}),\n    targets:", m.name()),

@@ -3,7 +3,7 @@
 use sead_geom::Primitive;
 use sead_ppg::PathObjective;
 use sead_sim::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
-use sead_sim::scenario::{self, PlannerMethod, ValidScenario};
+use sead_sim::scenario::{self, PlannerKind, ValidScenario};
 
 fn paper() -> ValidScenario {
     scenario::paper_sead().unwrap().validate().unwrap()
@@ -87,7 +87,7 @@ fn another_seed_gives_another_mission() {
 #[test]
 fn ipso_planner_also_gives_a_verified_mission() {
     let mut s = scenario::paper_sead().unwrap();
-    s.planner.method = PlannerMethod::IpsoPpg;
+    s.planner.method = PlannerKind::IpsoPpg;
     let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
     assert!(plan.verified(), "{plan}");
     assert!(plan.paths.iter().all(|p| p.planner == "IPSO-PPG"));
