@@ -101,13 +101,13 @@ struct Row {
 
 struct Setup {
     name: String,
+    /// The planned UAV's threats, inflated by its safety radius.
     field: ThreatField,
     specs: Vec<ThreatSpec>,
     area: (Point2, Point2),
     start: sead_geom::Pose2,
     goal: sead_geom::Pose2,
     turn_radius_m: f64,
-    safety_radius_m: f64,
     /// The six planners' settings at the paper's budget (the swarm planners' fitness is the
     /// paper's polyline length).
     config: PlannerConfig,
@@ -153,7 +153,6 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
         start: uav.start,
         goal: uav.goal,
         turn_radius_m: uav.r_max_m(),
-        safety_radius_m: uav.safety_radius_m,
         config,
     })
 }
@@ -177,9 +176,7 @@ fn run_all(
     runs: usize,
     seed: u64,
 ) -> anyhow::Result<Vec<RunRecord>> {
-    let req = PlanRequest::new(setup.start, setup.goal, &setup.field, setup.turn_radius_m)
-        .with_safety_radius(setup.safety_radius_m);
-    let planning_field = req.planning_field()?;
+    let req = PlanRequest::new(setup.start, setup.goal, &setup.field, setup.turn_radius_m);
     let jobs: Vec<(usize, usize)> = which
         .iter()
         .flat_map(|&k| (0..runs).map(move |r| (k, r)))
@@ -192,7 +189,7 @@ fn run_all(
             let out = planner.plan(&req, &mut rng)?;
             let exact = out.status.is_exact();
             let (dubins_length_m, dubins_pruned_length_m) = if out.waypoints.len() >= 2 {
-                let pruned = path::prune_line_of_sight(&planning_field, &out.waypoints);
+                let pruned = path::prune_line_of_sight(&setup.field, &out.waypoints);
                 (
                     Some(path::smooth(&req, &out.waypoints)?.length_m()),
                     Some(path::smooth(&req, &pruned)?.length_m()),

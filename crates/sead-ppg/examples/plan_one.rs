@@ -38,7 +38,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = Pose2::new(2_000.0, 2_000.0, std::f64::consts::FRAC_PI_4);
     let goal = Pose2::new(38_000.0, 38_000.0, std::f64::consts::FRAC_PI_4);
     // Turn radius 800 m (80 m/s at 0.1 rad/s), 200 m safety radius.
-    let req = PlanRequest::new(start, goal, &field, 800.0).with_safety_radius(200.0);
+    let field = field.with_margin(200.0)?;
+    let req = PlanRequest::new(start, goal, &field, 800.0);
 
     let config = SwarmPlannerConfig {
         waypoints: WaypointCount::Fixed(4),
@@ -65,10 +66,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             out.stats.elapsed.as_secs_f64() * 1e3,
         );
         assert!(out.status.is_exact());
-        assert!(!path::polyline_intersects(
-            &*req.planning_field()?,
-            &out.waypoints
-        ));
+        assert!(!path::polyline_intersects(&field, &out.waypoints));
     }
     Ok(())
 }

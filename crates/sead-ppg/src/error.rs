@@ -1,7 +1,6 @@
 //! Errors of this crate.
 
 use sead_dubins::DubinsError;
-use sead_geom::GeomError;
 use sead_swarm::SwarmError;
 
 /// A request or a planner configuration that cannot be planned with.
@@ -25,12 +24,6 @@ pub enum PpgError {
         /// The radius given, metres.
         radius_m: f64,
     },
-    /// The safety radius is negative.
-    #[error("safety radius must be zero or positive, got {radius_m} m")]
-    BadSafetyRadius {
-        /// The radius given, metres.
-        radius_m: f64,
-    },
     /// A planner parameter breaks its rule.
     #[error("invalid planner parameter {name}: {reason}")]
     InvalidParameter {
@@ -39,9 +32,6 @@ pub enum PpgError {
         /// What is wrong, with the value and its unit.
         reason: String,
     },
-    /// Inflating the threats by the safety radius failed.
-    #[error("threat field: {0}")]
-    Geom(#[from] GeomError),
     /// Building a Dubins chain failed.
     #[error("dubins smoothing: {0}")]
     Dubins(#[from] DubinsError),

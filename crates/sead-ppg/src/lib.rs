@@ -4,8 +4,8 @@
 //! path-point generation (SI-PPG, Sec. 4) and the RRT family it is compared with in Table 3
 //! (Sec. 6.1), behind one OMPL-like [`Planner`] trait.
 //!
-//! - [`PlanRequest`] (start pose, goal pose with terminal heading, threat field, turn radius
-//!   at `v_max`, safety radius) and a seeded [`sead_swarm::SwarmRng`] go in; a
+//! - [`PlanRequest`] (start pose, goal pose with terminal heading, threat field already
+//!   inflated by any safety radius, turn radius at `v_max`) and a seeded [`sead_swarm::SwarmRng`] go in; a
 //!   [`PlanOutcome`] comes out: a [`PlanStatus`] (exact, approximate with the exposure left,
 //!   infeasible with a reason), the waypoints (start and goal included) and [`PlanStats`].
 //! - [`SwarmPlanner`] is SI-PPG over any sead-swarm method; [`ipso_ppg`] and [`ibats_ppg`]
@@ -15,6 +15,8 @@
 //!   defaults; every edge is checked exactly against the threats.
 //! - [`PlannerKind`] names the six planners (the names scenario files use) and
 //!   [`build_planner`] builds any of them from one [`PlannerConfig`].
+//! - [`flyable_path`] turns an outcome into the path a UAV flies: waypoints (pruned for the
+//!   RRT family) and their Dubins chain, checked exactly against the threats.
 //! - [`path`] has the shared checks: exact polyline exposure, Dubins smoothing
 //!   ([`path::smooth`]) and chain exposure, and a sound disconnection test.
 //!
@@ -52,6 +54,7 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
+mod flyable;
 mod kind;
 pub mod path;
 mod plan;
@@ -65,6 +68,7 @@ mod swarm;
 pub struct ReadmeDoctests;
 
 pub use error::PpgError;
+pub use flyable::{FlyableError, FlyablePath, WaypointPruning, flyable_path};
 pub use kind::{PlannerConfig, PlannerKind, build_planner};
 pub use path::SearchBox;
 pub use plan::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner};

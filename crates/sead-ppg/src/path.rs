@@ -4,7 +4,7 @@
 
 use std::collections::VecDeque;
 
-use sead_dubins::{DubinsChain, DubinsPath, PointAtNext, Word};
+use sead_dubins::{DubinsChain, DubinsError, DubinsPath, PointAtNext, Word};
 use sead_geom::{Aabb, Arc, Point2, Primitive, Segment, ThreatField};
 use serde::{Deserialize, Serialize};
 
@@ -98,18 +98,20 @@ impl SearchBox {
 /// # Errors
 /// [`PpgError::Dubins`] for a bad radius or a non-finite pose.
 pub fn smooth(req: &PlanRequest<'_>, waypoints: &[Point2]) -> Result<DubinsChain, PpgError> {
+    Ok(chain_through(req, waypoints)?)
+}
+
+/// [`smooth`] with the Dubins error as it is.
+pub(crate) fn chain_through(
+    req: &PlanRequest<'_>,
+    waypoints: &[Point2],
+) -> Result<DubinsChain, DubinsError> {
     let middle = if waypoints.len() >= 2 {
         &waypoints[1..waypoints.len() - 1]
     } else {
         &[]
     };
-    Ok(DubinsChain::through(
-        req.start,
-        middle,
-        req.goal,
-        req.turn_radius_m,
-        &PointAtNext,
-    )?)
+    DubinsChain::through(req.start, middle, req.goal, req.turn_radius_m, &PointAtNext)
 }
 
 /// Some primitive of `chain` enters a threat (exact).

@@ -1,7 +1,7 @@
 //! The planner interface: request, status, outcome, statistics (OMPL's problem definition,
 //! planner and planner status, without the stateful `setup()` / `clear()`).
 
-use std::borrow::Cow;
+use std::fmt;
 use std::time::Duration;
 
 use sead_geom::{Point2, Pose2, ThreatField};
@@ -13,45 +13,38 @@ use crate::path::{polyline_exposure_m, polyline_intersects, polyline_length_m};
 
 /// One single-UAV planning query: from a start pose to a goal pose through a threat field.
 ///
-/// Metres and radians, world frame, headings counter-clockwise from +x. The planners plan
-/// against [`PlanRequest::planning_field`]: the field inflated by `safety_radius_m` when that
-/// is positive (every threat's margin is *replaced* by it), the field as given otherwise.
+/// Metres and radians, world frame, headings counter-clockwise from +x. `field` is the field
+/// the UAV must avoid *as it is*: a safety radius is applied before, once, by inflating the
+/// threats ([`ThreatField::with_margin`], [`sead_geom::Threat::with_margin`]); the planners
+/// and [`crate::flyable_path`] check against `field` and never re-inflate it.
 #[derive(Clone, Copy, Debug)]
 pub struct PlanRequest<'a> {
     /// Start position and heading (the heading matters only to Dubins smoothing).
     pub start: Pose2,
     /// Goal position and terminal heading (the terminal attack angle).
     pub goal: Pose2,
-    /// The threats to avoid.
+    /// The threats to avoid, already inflated by any safety radius.
     pub field: &'a ThreatField,
     /// Minimum turn radius at the maximal speed, `v_max / omega` (paper Eq. 2), metres.
     pub turn_radius_m: f64,
-    /// Distance to keep from every threat, metres (0: plan against the field as given).
-    pub safety_radius_m: f64,
 }
 
 impl<'a> PlanRequest<'a> {
-    /// A request with no safety radius.
+    /// A request from `start` to `goal` avoiding `field` (inflated already), turning at
+    /// `turn_radius_m`.
     pub fn new(start: Pose2, goal: Pose2, field: &'a ThreatField, turn_radius_m: f64) -> Self {
         Self {
             start,
             goal,
             field,
             turn_radius_m,
-            safety_radius_m: 0.0,
         }
     }
 
-    /// The same request keeping `safety_radius_m` metres from every threat.
-    pub fn with_safety_radius(mut self, safety_radius_m: f64) -> Self {
-        self.safety_radius_m = safety_radius_m;
-        self
-    }
-
-    /// Checks that every number is finite and the radii are in range.
+    /// Checks that every number is finite and the turn radius positive.
     ///
     /// # Errors
-    /// [`PpgError::NotFinite`], [`PpgError::BadTurnRadius`], [`PpgError::BadSafetyRadius`].
+    /// [`PpgError::NotFinite`], [`PpgError::BadTurnRadius`].
     pub fn validate(&self) -> Result<(), PpgError> {
         let numbers = [
             ("start.x", self.start.position.x),
@@ -61,7 +54,6 @@ impl<'a> PlanRequest<'a> {
             ("goal.y", self.goal.position.y),
             ("goal.heading_rad", self.goal.heading_rad),
             ("turn_radius_m", self.turn_radius_m),
-            ("safety_radius_m", self.safety_radius_m),
         ];
         for (what, value) in numbers {
             if !value.is_finite() {
@@ -73,25 +65,7 @@ impl<'a> PlanRequest<'a> {
                 radius_m: self.turn_radius_m,
             });
         }
-        if self.safety_radius_m < 0.0 {
-            return Err(PpgError::BadSafetyRadius {
-                radius_m: self.safety_radius_m,
-            });
-        }
         Ok(())
-    }
-
-    /// The field the planners avoid: inflated by the safety radius when it is positive.
-    ///
-    /// # Errors
-    /// The request fails [`PlanRequest::validate`], or inflating a threat fails.
-    pub fn planning_field(&self) -> Result<Cow<'a, ThreatField>, PpgError> {
-        self.validate()?;
-        if self.safety_radius_m > 0.0 {
-            Ok(Cow::Owned(self.field.with_margin(self.safety_radius_m)?))
-        } else {
-            Ok(Cow::Borrowed(self.field))
-        }
     }
 }
 
@@ -139,6 +113,37 @@ impl PlanStatus {
     /// The path is threat free.
     pub fn is_exact(&self) -> bool {
         matches!(self, PlanStatus::Exact)
+    }
+}
+
+impl fmt::Display for PlanStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlanStatus::Exact => f.write_str("threat free"),
+            PlanStatus::Approximate { exposure_m } => {
+                write!(f, "the best path enters threats over {exposure_m:.1} m")
+            }
+            PlanStatus::Infeasible { reason } => write!(f, "infeasible: {reason}"),
+        }
+    }
+}
+
+impl fmt::Display for InfeasibleReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InfeasibleReason::StartInThreat => f.write_str("the start lies inside a threat"),
+            InfeasibleReason::GoalInThreat => f.write_str("the goal lies inside a threat"),
+            InfeasibleReason::Disconnected => {
+                f.write_str("no threat-free path joins start and goal in the search box")
+            }
+            InfeasibleReason::BudgetExhausted {
+                iterations,
+                closest_m,
+            } => write!(
+                f,
+                "no path after {iterations} iterations, closest {closest_m:.0} m from the goal"
+            ),
+        }
     }
 }
 
@@ -233,11 +238,12 @@ pub trait Planner: Send + Sync {
     fn plan(&self, req: &PlanRequest<'_>, rng: &mut SwarmRng) -> Result<PlanOutcome, PpgError>;
 }
 
-/// The checks every planner makes first: the request, the planning field, start and goal free.
+/// The checks every planner makes first: the request, start and goal outside the field.
 pub(crate) fn prepare<'a>(
     req: &PlanRequest<'a>,
-) -> Result<Result<Cow<'a, ThreatField>, InfeasibleReason>, PpgError> {
-    let field = req.planning_field()?;
+) -> Result<Result<&'a ThreatField, InfeasibleReason>, PpgError> {
+    req.validate()?;
+    let field = req.field;
     if field.contains(req.start.position) {
         return Ok(Err(InfeasibleReason::StartInThreat));
     }

@@ -427,26 +427,26 @@ fn plan_single(
     let mut tree = Tree::new(start, region, 2.0 * rule.max_m());
     let mut evaluations = 0u64;
     let mut closest_m = start.distance(goal);
-    if closest_m <= params.goal_tolerance_m && segment_free(&field, start, goal, &mut evaluations) {
+    if closest_m <= params.goal_tolerance_m && segment_free(field, start, goal, &mut evaluations) {
         let path = close_at(vec![start], goal);
         return Ok(PlanOutcome::checked(
-            &field,
+            field,
             path,
             stats_with(1, evaluations, 0, t0),
         ));
     }
     for it in 1..=params.max_iterations {
         let q = sample(rng, region, goal, params.goal_bias);
-        let Some(k) = extend(&mut tree, &field, q, rule, &mut evaluations) else {
+        let Some(k) = extend(&mut tree, field, q, rule, &mut evaluations) else {
             continue;
         };
         let p = tree.pts[k as usize];
         let d = p.distance(goal);
         closest_m = closest_m.min(d);
-        if d <= params.goal_tolerance_m && segment_free(&field, p, goal, &mut evaluations) {
+        if d <= params.goal_tolerance_m && segment_free(field, p, goal, &mut evaluations) {
             let path = close_at(tree.path_from_root(k), goal);
             let stats = stats_with(tree.len(), evaluations, it, t0);
-            return Ok(PlanOutcome::checked(&field, path, stats));
+            return Ok(PlanOutcome::checked(field, path, stats));
         }
     }
     let reason = InfeasibleReason::BudgetExhausted {
@@ -601,10 +601,10 @@ impl Planner for BiRrt {
         ];
         let mut evaluations = 0u64;
         let mut closest_m = start.distance(goal);
-        if closest_m <= p.goal_tolerance_m && segment_free(&field, start, goal, &mut evaluations) {
+        if closest_m <= p.goal_tolerance_m && segment_free(field, start, goal, &mut evaluations) {
             let path = close_at(vec![start], goal);
             return Ok(PlanOutcome::checked(
-                &field,
+                field,
                 path,
                 stats_with(2, evaluations, 0, t0),
             ));
@@ -616,7 +616,7 @@ impl Planner for BiRrt {
             let b = 1 - a;
             let target = trees[b].pts[0];
             let q = sample(rng, region, target, p.goal_bias);
-            let Some(ka) = extend(&mut trees[a], &field, q, rule, &mut evaluations) else {
+            let Some(ka) = extend(&mut trees[a], field, q, rule, &mut evaluations) else {
                 continue;
             };
             let pa = trees[a].pts[ka as usize];
@@ -625,12 +625,12 @@ impl Planner for BiRrt {
                 let pb = trees[b].pts[kb as usize];
                 let d = pb.distance(pa);
                 closest_m = closest_m.min(d);
-                if d <= p.goal_tolerance_m && segment_free(&field, pb, pa, &mut evaluations) {
+                if d <= p.goal_tolerance_m && segment_free(field, pb, pa, &mut evaluations) {
                     break Some(kb);
                 }
                 let next = steer(pb, pa, p.step_m);
                 let step = pb.distance(next);
-                if step < 1e-9 || !segment_free(&field, pb, next, &mut evaluations) {
+                if step < 1e-9 || !segment_free(field, pb, next, &mut evaluations) {
                     break None;
                 }
                 let cost = trees[b].cost_m[kb as usize] + step;
@@ -648,7 +648,7 @@ impl Planner for BiRrt {
                 }
                 let size = trees[0].len() + trees[1].len();
                 return Ok(PlanOutcome::checked(
-                    &field,
+                    field,
                     path,
                     stats_with(size, evaluations, it, t0),
                 ));
@@ -731,7 +731,7 @@ impl Planner for RrtStar {
         let mut closest_m = start.distance(goal);
         // Nodes with a free segment to the goal within tolerance.
         let mut goal_nodes: Vec<u32> = Vec::new();
-        if closest_m <= p.goal_tolerance_m && segment_free(&field, start, goal, &mut evaluations) {
+        if closest_m <= p.goal_tolerance_m && segment_free(field, start, goal, &mut evaluations) {
             goal_nodes.push(0);
         }
         let mut near: Vec<u32> = Vec::new();
@@ -747,7 +747,7 @@ impl Planner for RrtStar {
             let from = tree.pts[nearest as usize];
             let new = steer(from, q, p.step_m);
             let d = from.distance(new);
-            if d < 1e-9 || !segment_free(&field, from, new, &mut evaluations) {
+            if d < 1e-9 || !segment_free(field, from, new, &mut evaluations) {
                 continue;
             }
             let n = (tree.len() + 1) as f64;
@@ -762,7 +762,7 @@ impl Planner for RrtStar {
                     continue;
                 }
                 let c = tree.cost_m[j as usize] + tree.pts[j as usize].distance(new);
-                if c < cost_m && segment_free(&field, tree.pts[j as usize], new, &mut evaluations) {
+                if c < cost_m && segment_free(field, tree.pts[j as usize], new, &mut evaluations) {
                     parent = j;
                     cost_m = c;
                 }
@@ -776,14 +776,14 @@ impl Planner for RrtStar {
                 let pj = tree.pts[j as usize];
                 let c = cost_m + new.distance(pj);
                 if c < tree.cost_m[j as usize] - 1e-9
-                    && segment_free(&field, new, pj, &mut evaluations)
+                    && segment_free(field, new, pj, &mut evaluations)
                 {
                     tree.reparent(j, k, c, &mut stack);
                 }
             }
             let dg = new.distance(goal);
             closest_m = closest_m.min(dg);
-            if dg <= p.goal_tolerance_m && segment_free(&field, new, goal, &mut evaluations) {
+            if dg <= p.goal_tolerance_m && segment_free(field, new, goal, &mut evaluations) {
                 goal_nodes.push(k);
             }
         }
@@ -795,7 +795,7 @@ impl Planner for RrtStar {
         let stats = stats_with(tree.len(), evaluations, iterations, t0);
         match best {
             Some(k) => Ok(PlanOutcome::checked(
-                &field,
+                field,
                 close_at(tree.path_from_root(k), goal),
                 stats,
             )),

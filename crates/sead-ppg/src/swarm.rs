@@ -216,7 +216,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             .zip(seeds.par_iter())
             .map(|(&l, &seed)| {
                 let problem = WaypointProblem::new(
-                    &field,
+                    field,
                     req.start,
                     req.goal,
                     l,
@@ -259,18 +259,18 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 stats,
             ));
         };
-        let mut outcome = PlanOutcome::checked(&field, best.waypoints, stats);
+        let mut outcome = PlanOutcome::checked(field, best.waypoints, stats);
         if outcome.status.is_exact() && self.config.objective == PathObjective::DubinsChain {
             let chain = smooth(req, &outcome.waypoints)?;
-            if chain_intersects(&field, &chain) {
+            if chain_intersects(field, &chain) {
                 outcome.status = PlanStatus::Approximate {
-                    exposure_m: chain_exposure_m(&field, &chain),
+                    exposure_m: chain_exposure_m(field, &chain),
                 };
             }
         }
         if !outcome.status.is_exact()
             && !free_space_connected(
-                &field,
+                field,
                 req.start.position,
                 req.goal.position,
                 region,

@@ -26,9 +26,9 @@ use rayon::prelude::*;
 use sead_dubins::DubinsChain;
 use sead_geom::{Point2, Pose2, Primitive, Threat, ThreatField, angle};
 use sead_ppg::{
-    PathObjective, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner, PlannerConfig,
+    FlyableError, PathObjective, PlanRequest, PlanStats, PlanStatus, Planner, PlannerConfig,
     PlannerKind, PpgError, RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount,
-    build_planner, path,
+    build_planner, flyable_path, path,
 };
 use sead_rendezvous::{ArrivalMode, Leg, RendezvousError, Schedule, coordinate};
 use sead_swarm::derive_rng;
@@ -94,8 +94,8 @@ pub enum PipelineError {
         uav_id: String,
         /// The planner's name.
         planner: String,
-        /// The planner's status, in words.
-        status: String,
+        /// The planner's status (approximate or infeasible).
+        status: PlanStatus,
     },
     /// The Dubins chain through the waypoints enters a threat.
     #[error(
@@ -111,13 +111,14 @@ pub enum PipelineError {
         /// Length of the chain inside threats, metres.
         exposure_m: f64,
     },
-    /// Smoothing or a leg could not be built.
-    #[error("UAV {uav_id}: {message}")]
+    /// The flyable path through the waypoints could not be built.
+    #[error("UAV {uav_id}: no flyable path through the waypoints")]
     Path {
         /// The UAV.
         uav_id: String,
-        /// What went wrong.
-        message: String,
+        /// Why.
+        #[source]
+        source: FlyableError,
     },
     /// The rendezvous could not be coordinated (the error names the UAV and the numbers).
     #[error("rendezvous failed")]
@@ -259,7 +260,12 @@ pub fn plan_mission(
             ),
         });
     }
-    let base_field = ThreatField::new(scenario.threats().to_vec());
+    // Each UAV's threats, inflated by its safety radius: built once, used by every stage.
+    let fields: Vec<ThreatField> = scenario
+        .uavs()
+        .iter()
+        .map(|uav| uav_field(scenario, uav))
+        .collect();
     let settings = scenario.planner();
     let seed = settings.seed;
     // Planners are immutable and Sync: one serves every UAV.
@@ -277,7 +283,8 @@ pub fn plan_mission(
     let paths = scenario
         .uavs()
         .par_iter()
-        .map(|uav| plan_uav(scenario, planner.as_ref(), &base_field, uav, seed))
+        .zip(&fields)
+        .map(|(uav, field)| plan_uav(scenario, planner.as_ref(), field, uav, seed))
         .collect::<Vec<_>>()
         .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
@@ -297,35 +304,34 @@ pub fn plan_mission(
         })
         .collect::<Result<Vec<_>, _>>()?;
 
-    // Maneuvers are checked against the field inflated by the largest safety radius: one
+    // Maneuvers are checked against the field of the UAV with the largest safety radius: one
     // field serves the whole team, and a larger margin is only more conservative.
-    let max_margin_m = scenario
-        .uavs()
-        .iter()
-        .map(|u| u.safety_radius_m)
-        .fold(0.0, f64::max);
-    let rendezvous_field =
-        base_field
-            .with_margin(max_margin_m)
-            .map_err(|e| PipelineError::InvalidOption {
-                name: "safety_radius_m",
-                reason: e.to_string(),
-            })?;
+    let widest = (0..fields.len())
+        .reduce(|a, b| {
+            let (ua, ub) = (&scenario.uavs()[a], &scenario.uavs()[b]);
+            if ub.safety_radius_m > ua.safety_radius_m {
+                b
+            } else {
+                a
+            }
+        })
+        .unwrap_or(0);
+    let rendezvous_field = &fields[widest];
     let mode = arrival_mode(scenario);
     // The rendezvous stream is the one after every UAV's planning stream.
     let mut rng = derive_rng(seed, scenario.uavs().len() as u64);
-    let schedule = coordinate(&legs, &mode, &rendezvous_field, &mut rng)?;
+    let schedule = coordinate(&legs, &mode, rendezvous_field, &mut rng)?;
 
     let checks = scenario
         .uavs()
         .iter()
         .zip(&schedule.uavs)
-        .map(|(uav, s)| {
-            let field = uav_field(scenario, uav);
-            verify(uav, &field, s.primitives(), s.speed_mps, s.target_arrival_s)
+        .zip(&fields)
+        .map(|((uav, s), field)| {
+            verify(uav, field, s.primitives(), s.speed_mps, s.target_arrival_s)
         })
         .collect();
-    let simulation = simulate(scenario, &schedule, options.simulation_step_s);
+    let simulation = simulate(scenario, &fields, &schedule, options.simulation_step_s);
 
     Ok(MissionPlan {
         scenario_name: scenario.name().to_owned(),
@@ -382,67 +388,52 @@ pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective
     }
 }
 
+/// Plans one UAV: waypoints with the planner, then the flyable chain through them.
 fn plan_uav(
     scenario: &ValidScenario,
     planner: &dyn Planner,
-    base_field: &ThreatField,
+    field: &ThreatField,
     uav: &ValidUav,
     seed: u64,
 ) -> Result<UavPath, PipelineError> {
     let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
-    let request = PlanRequest::new(uav.start, uav.goal, base_field, r_max_m)
-        .with_safety_radius(uav.safety_radius_m);
+    let request = PlanRequest::new(uav.start, uav.goal, field, r_max_m);
     let mut rng = derive_rng(seed, uav.index as u64);
-    let outcome: PlanOutcome =
-        planner
-            .plan(&request, &mut rng)
-            .map_err(|source| PipelineError::Planner {
-                uav_id: uav.uav_id.clone(),
-                planner: name.clone(),
-                source,
-            })?;
-    if !matches!(outcome.status, PlanStatus::Exact) {
-        return Err(PipelineError::NoPath {
+    let outcome = planner
+        .plan(&request, &mut rng)
+        .map_err(|source| PipelineError::Planner {
             uav_id: uav.uav_id.clone(),
-            planner: name,
-            status: format!("{:?}", outcome.status),
-        });
-    }
-    let field = uav_field(scenario, uav);
-    let smooth = |points: &[Point2]| {
-        path::smooth(&request, points).map_err(|e| PipelineError::Path {
+            planner: name.clone(),
+            source,
+        })?;
+    let pruning = scenario.planner().method.waypoint_pruning();
+    let flyable = flyable_path(&request, &outcome, pruning).map_err(|e| match e {
+        FlyableError::NoPath { status } => PipelineError::NoPath {
             uav_id: uav.uav_id.clone(),
-            message: e.to_string(),
-        })
-    };
-    // Swarm waypoints are optimised for their chain: keep them. RRT nodes are shortened
-    // first; if the shortened chain enters a threat, the full node list is tried too.
-    let mut waypoints = outcome.waypoints.clone();
-    let mut chain = smooth(&waypoints)?;
-    if !scenario.planner().method.is_swarm() {
-        let pruned = path::prune_line_of_sight(&field, &outcome.waypoints);
-        let pruned_chain = smooth(&pruned)?;
-        if !path::chain_intersects(&field, &pruned_chain) || path::chain_intersects(&field, &chain)
-        {
-            waypoints = pruned;
-            chain = pruned_chain;
-        }
-    }
-    if path::chain_intersects(&field, &chain) {
-        return Err(PipelineError::SmoothedPathEntersThreat {
+            planner: name.clone(),
+            status,
+        },
+        FlyableError::EntersThreat {
+            radius_m,
+            exposure_m,
+        } => PipelineError::SmoothedPathEntersThreat {
             uav_id: uav.uav_id.clone(),
-            radius_m: r_max_m,
-            exposure_m: path::chain_exposure_m(&field, &chain),
-        });
-    }
+            radius_m,
+            exposure_m,
+        },
+        source => PipelineError::Path {
+            uav_id: uav.uav_id.clone(),
+            source,
+        },
+    })?;
     Ok(UavPath {
         uav_id: uav.uav_id.clone(),
         planner: name,
         stats: outcome.stats,
-        polyline_length_m: path::polyline_length_m(&waypoints),
-        waypoints,
-        chain,
+        polyline_length_m: path::polyline_length_m(&flyable.waypoints),
+        waypoints: flyable.waypoints,
+        chain: flyable.chain,
         r_max_m,
     })
 }
@@ -505,7 +496,12 @@ fn position_at(prims: &[Primitive], starts_m: &[f64], cursor: &mut usize, s_m: f
 }
 
 /// Flies every UAV at its scheduled speed with a fixed time step.
-fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simulation {
+fn simulate(
+    scenario: &ValidScenario,
+    fields: &[ThreatField],
+    schedule: &Schedule,
+    step_s: f64,
+) -> Simulation {
     let tracks: Vec<Vec<Point2>> = schedule
         .uavs
         .par_iter()
@@ -533,8 +529,8 @@ fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simul
         .iter()
         .zip(&schedule.uavs)
         .zip(&tracks)
-        .map(|((uav, s), track)| {
-            let field = uav_field(scenario, uav);
+        .zip(fields)
+        .map(|(((uav, s), track), field)| {
             let mut samples_in_threat = 0;
             let mut min_clearance_m = f64::INFINITY;
             for &p in track {

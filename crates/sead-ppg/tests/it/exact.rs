@@ -6,9 +6,9 @@ use crate::common::*;
 
 fn check_exact_paths(objective: PathObjective, safety_radius_m: f64) {
     let field = crossing_field();
-    let req = PlanRequest::new(crossing_start(), crossing_goal(), &field, 600.0)
-        .with_safety_radius(safety_radius_m);
-    let planning = req.planning_field().unwrap();
+    // The request takes the field inflated by the safety radius.
+    let planning = field.with_margin(safety_radius_m).unwrap();
+    let req = PlanRequest::new(crossing_start(), crossing_goal(), &planning, 600.0);
     let mut exact = 0;
     for planner in six_planners(objective) {
         for seed in 0..3u64 {

@@ -53,15 +53,14 @@ fn start_inside_a_threat_is_infeasible() {
 
 #[test]
 fn goal_within_the_safety_radius_is_infeasible() {
-    let field = crossing_field();
     // 100 m outside the first disc's rim, inside its 150 m margin.
+    let field = crossing_field().with_margin(150.0).unwrap();
     let req = PlanRequest::new(
         crossing_start(),
         Pose2::new(3_000.0, 4_500.0, 0.0),
         &field,
         600.0,
-    )
-    .with_safety_radius(150.0);
+    );
     let p = &six_planners(PathObjective::Polyline)[3];
     let out = p.plan(&req, &mut sead_swarm::rng_from_seed(1)).unwrap();
     assert_eq!(
@@ -144,8 +143,6 @@ fn malformed_requests_are_errors() {
     let mut bad = PlanRequest::new(crossing_start(), crossing_goal(), &field, 600.0);
     bad.goal.position.x = f64::NAN;
     let zero_radius = PlanRequest::new(crossing_start(), crossing_goal(), &field, 0.0);
-    let negative_margin =
-        PlanRequest::new(crossing_start(), crossing_goal(), &field, 600.0).with_safety_radius(-1.0);
     for p in &planners {
         let mut rng = sead_swarm::rng_from_seed(1);
         assert!(matches!(
@@ -155,10 +152,6 @@ fn malformed_requests_are_errors() {
         assert!(matches!(
             p.plan(&zero_radius, &mut rng),
             Err(PpgError::BadTurnRadius { .. })
-        ));
-        assert!(matches!(
-            p.plan(&negative_margin, &mut rng),
-            Err(PpgError::BadSafetyRadius { .. })
         ));
     }
 }

@@ -6,5 +6,6 @@ mod common;
 mod determinism;
 mod exact;
 mod fitness;
+mod flyable;
 mod infeasible;
 mod planners;
