@@ -8,9 +8,10 @@
 //! `target/reproduce/table3/` (`--quick`: `target/reproduce/table3-quick/`):
 //! `runs.jsonl` (one record per run), `table3.md`, `table3.json`, `fig12.svg`.
 
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+mod report;
 
 use anyhow::{Context, bail};
 use rayon::prelude::*;
@@ -20,6 +21,8 @@ use sead_ppg::{
     build_planner, path,
 };
 use serde::Serialize;
+
+use report::{Claims, Row, check_claims, report, rows};
 
 /// Arguments.
 #[derive(clap::Args)]
@@ -77,26 +80,6 @@ struct RunRecord {
     iterations: usize,
     time_ms: f64,
     waypoints_m: Vec<[f64; 2]>,
-}
-
-/// One row of a table (statistics over the exact runs; time and counts over all runs).
-#[derive(Clone, Debug, Serialize)]
-struct Row {
-    planner: String,
-    budget: String,
-    runs: usize,
-    successes: usize,
-    success_rate: f64,
-    length_mean_km: Option<f64>,
-    length_std_km: Option<f64>,
-    length_best_km: Option<f64>,
-    length_worst_km: Option<f64>,
-    dubins_mean_km: Option<f64>,
-    dubins_of_best_km: Option<f64>,
-    dubins_pruned_mean_km: Option<f64>,
-    nodes_mean: Option<f64>,
-    time_mean_ms: f64,
-    evaluations_mean: f64,
 }
 
 struct Setup {
@@ -222,92 +205,6 @@ fn run_all(
             })
         })
         .collect()
-}
-
-fn mean(v: &[f64]) -> Option<f64> {
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
-
-fn std_dev(v: &[f64]) -> Option<f64> {
-    let m = mean(v)?;
-    Some((v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / v.len() as f64).sqrt())
-}
-
-fn rows(records: &[RunRecord], names: &[String], budget: &dyn Fn(&str) -> String) -> Vec<Row> {
-    names
-        .iter()
-        .filter_map(|name| {
-            let all: Vec<&RunRecord> = records.iter().filter(|r| &r.planner == name).collect();
-            if all.is_empty() {
-                return None;
-            }
-            let ok: Vec<&RunRecord> = all.iter().copied().filter(|r| r.exact).collect();
-            let km: Vec<f64> = ok.iter().map(|r| r.length_m / 1e3).collect();
-            let dubins: Vec<f64> = ok
-                .iter()
-                .filter_map(|r| r.dubins_length_m)
-                .map(|d| d / 1e3)
-                .collect();
-            let best = ok.iter().min_by(|a, b| a.length_m.total_cmp(&b.length_m));
-            Some(Row {
-                planner: name.clone(),
-                budget: budget(name),
-                runs: all.len(),
-                successes: ok.len(),
-                success_rate: ok.len() as f64 / all.len() as f64,
-                length_mean_km: mean(&km),
-                length_std_km: std_dev(&km),
-                length_best_km: km.iter().copied().reduce(f64::min),
-                length_worst_km: km.iter().copied().reduce(f64::max),
-                dubins_mean_km: mean(&dubins),
-                dubins_of_best_km: best.and_then(|b| b.dubins_length_m).map(|d| d / 1e3),
-                dubins_pruned_mean_km: mean(
-                    &ok.iter()
-                        .filter_map(|r| r.dubins_pruned_length_m)
-                        .map(|d| d / 1e3)
-                        .collect::<Vec<_>>(),
-                ),
-                nodes_mean: mean(&ok.iter().map(|r| r.nodes as f64).collect::<Vec<_>>()),
-                time_mean_ms: mean(&all.iter().map(|r| r.time_ms).collect::<Vec<_>>())
-                    .unwrap_or(0.0),
-                evaluations_mean: mean(
-                    &all.iter().map(|r| r.evaluations as f64).collect::<Vec<_>>(),
-                )
-                .unwrap_or(0.0),
-            })
-        })
-        .collect()
-}
-
-fn markdown(title: &str, rows: &[Row]) -> String {
-    let f = |v: Option<f64>, d: usize| v.map_or("-".to_owned(), |x| format!("{x:.d$}"));
-    let mut s = format!("### {title}\n\n");
-    s.push_str(
-        "| Planner | Budget | Length mean (km) | Std (km) | Best (km) | Worst (km) | Dubins mean (km) | Dubins of best (km) | Dubins pruned mean (km) | Nodes | Time (ms) | Success | Evaluations |\n",
-    );
-    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for r in rows {
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {}/{} ({:.0} %) | {:.0} |",
-            r.planner,
-            r.budget,
-            f(r.length_mean_km, 3),
-            f(r.length_std_km, 3),
-            f(r.length_best_km, 3),
-            f(r.length_worst_km, 3),
-            f(r.dubins_mean_km, 3),
-            f(r.dubins_of_best_km, 3),
-            f(r.dubins_pruned_mean_km, 3),
-            f(r.nodes_mean, 1),
-            r.time_mean_ms,
-            r.successes,
-            r.runs,
-            100.0 * r.success_rate,
-            r.evaluations_mean,
-        );
-    }
-    s
 }
 
 const COLOURS: [&str; 6] = [
@@ -483,6 +380,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
 }
 
+/// The two tables' runs, in Table 3 order of planners.
+struct Tables {
+    /// The planners' display names, in Table 3 order.
+    names: Vec<String>,
+    /// Runs at the paper's settings.
+    paper: Vec<RunRecord>,
+    /// The RRT family's runs at the large budget.
+    large: Vec<RunRecord>,
+    /// Wall clock of each table, seconds.
+    paper_s: f64,
+    large_s: f64,
+}
+
 fn run_in_pool(args: Args) -> anyhow::Result<()> {
     let t0 = Instant::now();
     let setup = load(&args)?;
@@ -501,6 +411,32 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
     std::fs::create_dir_all(&out_dir)
         .with_context(|| format!("cannot create {}", out_dir.display()))?;
 
+    let tables = run_tables(&setup, runs, large_budget, args.seed)?;
+    let (rows1, rows2) = table_rows(&setup, &tables, large_budget);
+    let claims = check_claims(&rows1, &rows2);
+    let md = report(runs, &tables, &rows1, &rows2, &claims, t0);
+    println!("\n{md}");
+    let results = Results {
+        runs,
+        seed: args.seed,
+        large_budget,
+        tables,
+        rows1,
+        rows2,
+        claims,
+        md,
+    };
+    write_outputs(&out_dir, &setup, &results, t0)
+}
+
+/// Runs both tables: every planner at the paper's settings, then the RRT family at
+/// `large_budget` samples.
+fn run_tables(
+    setup: &Setup,
+    runs: usize,
+    large_budget: usize,
+    seed: u64,
+) -> anyhow::Result<Tables> {
     let paper = planners(&setup.config, setup.config.rrt.max_iterations)?;
     let names: Vec<String> = paper.iter().map(|p| p.name().to_owned()).collect();
     println!(
@@ -513,31 +449,34 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
         setup.goal.position.y / 1e3,
         setup.turn_radius_m,
         runs,
-        args.seed,
+        seed,
         rayon::current_num_threads()
     );
+    let every: Vec<usize> = (0..PlannerKind::ALL.len()).collect();
+    let rrt_family: Vec<usize> = PlannerKind::ALL
+        .iter()
+        .enumerate()
+        .filter(|(_, kind)| !kind.is_swarm())
+        .map(|(k, _)| k)
+        .collect();
     let t_paper = Instant::now();
-    let table1 = run_all(
-        &setup,
-        "paper",
-        &paper,
-        &[0, 1, 2, 3, 4, 5],
-        runs,
-        args.seed,
-    )?;
+    let table1 = run_all(setup, "paper", &paper, &every, runs, seed)?;
     let paper_s = t_paper.elapsed().as_secs_f64();
     let large = planners(&setup.config, large_budget)?;
     let t_large = Instant::now();
-    let table2 = run_all(
-        &setup,
-        "large-budget",
-        &large,
-        &[2, 3, 4, 5],
-        runs,
-        args.seed,
-    )?;
+    let table2 = run_all(setup, "large-budget", &large, &rrt_family, runs, seed)?;
     let large_s = t_large.elapsed().as_secs_f64();
+    Ok(Tables {
+        names,
+        paper: table1,
+        large: table2,
+        paper_s,
+        large_s,
+    })
+}
 
+/// The rows of both tables, each with its budget in words.
+fn table_rows(setup: &Setup, tables: &Tables, large_budget: usize) -> (Vec<Row>, Vec<Row>) {
     let swarm_budget = format!(
         "N_P {} x {} it, L {}",
         setup.config.population,
@@ -555,141 +494,15 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
         }
     };
     let large_budget_label = |_: &str| format!("{large_budget} samples");
-    let rows1 = rows(&table1, &names, &paper_budget);
-    let rows2 = rows(&table2, &names, &large_budget_label);
+    (
+        rows(&tables.paper, &tables.names, &paper_budget),
+        rows(&tables.large, &tables.names, &large_budget_label),
+    )
+}
 
-    let mut md = String::new();
-    md.push_str(&markdown(
-        &format!("Table 3, paper settings ({runs} runs; {paper_s:.1} s wall clock)"),
-        &rows1,
-    ));
-    md.push('\n');
-    md.push_str(&markdown(
-        &format!(
-            "Table 3b, RRT family with a large budget ({runs} runs; {large_s:.1} s wall clock)"
-        ),
-        &rows2,
-    ));
-
-    // The paper's claims, checked on the swarm rows of table 1 and the RRT rows of table 2.
-    let swarm_rows: Vec<&Row> = rows1
-        .iter()
-        .filter(|r| r.planner.ends_with("PPG"))
-        .collect();
-    let rrt_rows: Vec<&Row> = rows2.iter().collect();
-    let swarm_worst_mean = swarm_rows
-        .iter()
-        .filter_map(|r| r.length_mean_km)
-        .reduce(f64::max);
-    let rrt_best_mean = rrt_rows
-        .iter()
-        .filter_map(|r| r.length_mean_km)
-        .reduce(f64::min);
-    let shortest = match (swarm_worst_mean, rrt_best_mean) {
-        (Some(s), Some(r)) => format!(
-            "{}: both swarm planners' mean length <= {s:.3} km, best RRT-family mean {r:.3} km",
-            if s < r { "HOLDS" } else { "DOES NOT HOLD" }
-        ),
-        _ => "cannot be checked (no successful runs)".to_owned(),
-    };
-    let all_rows: Vec<&Row> = swarm_rows
-        .iter()
-        .copied()
-        .chain(rrt_rows.iter().copied())
-        .collect();
-    let time_of = |n: &str| {
-        all_rows
-            .iter()
-            .find(|r| r.planner == n)
-            .map(|r| r.time_mean_ms)
-    };
-    let fastest_two = {
-        let mut t: Vec<(&str, f64)> = all_rows
-            .iter()
-            .map(|r| (r.planner.as_str(), r.time_mean_ms))
-            .collect();
-        t.sort_by(|a, b| a.1.total_cmp(&b.1));
-        t.iter().take(2).map(|x| x.0.to_owned()).collect::<Vec<_>>()
-    };
-    let fastest = format!(
-        "{}: the two fastest are {} (BERRT {:.2} ms, SAS-RRT {:.2} ms at the large budget; IBats-PPG {:.2} ms, IPSO-PPG {:.2} ms)",
-        if fastest_two.iter().all(|n| n == "BERRT" || n == "SAS-RRT") {
-            "HOLDS"
-        } else {
-            "DOES NOT HOLD"
-        },
-        fastest_two.join(" and "),
-        time_of("BERRT").unwrap_or(f64::NAN),
-        time_of("SAS-RRT").unwrap_or(f64::NAN),
-        time_of("IBats-PPG").unwrap_or(f64::NAN),
-        time_of("IPSO-PPG").unwrap_or(f64::NAN),
-    );
-    let ibats_vs = match (
-        time_of("IBats-PPG"),
-        time_of("IPSO-PPG"),
-        time_of("RRT"),
-        time_of("RRT*"),
-    ) {
-        (Some(b), Some(p), Some(r), Some(s)) => format!(
-            "{}: IBats-PPG ({b:.2} ms) faster than RRT ({r:.2} ms), RRT* ({s:.2} ms) and IPSO-PPG ({p:.2} ms)",
-            if b < r && b < s && b < p {
-                "HOLDS"
-            } else {
-                "DOES NOT HOLD"
-            }
-        ),
-        _ => "cannot be checked".to_owned(),
-    };
-    let success_large = rows2.iter().map(|r| r.success_rate).fold(1.0, f64::min);
-    let _ = writeln!(
-        md,
-        "\nPaper claim \"the swarm planners give the shortest paths\": {shortest}."
-    );
-    let _ = writeln!(
-        md,
-        "Paper claim \"BERRT and SAS-RRT are the fastest\": {fastest}."
-    );
-    let _ = writeln!(
-        md,
-        "Paper claim \"IBats-PPG is faster than RRT, RRT* and IPSO-PPG\": {ibats_vs}."
-    );
-    let _ = writeln!(
-        md,
-        "Large-budget success: lowest {:.0} % ({}).",
-        100.0 * success_large,
-        if success_large >= 0.95 {
-            "meets the 95 % goal"
-        } else {
-            "BELOW the 95 % goal: raise --large-budget"
-        }
-    );
-    let _ = writeln!(md, "Total wall clock: {:.1} s.", t0.elapsed().as_secs_f64());
-    println!("\n{md}");
-
-    // Files.
-    let mut jsonl = String::new();
-    for r in table1.iter().chain(&table2) {
-        jsonl.push_str(&serde_json::to_string(r)?);
-        jsonl.push('\n');
-    }
-    std::fs::write(out_dir.join("runs.jsonl"), jsonl)?;
-    std::fs::write(out_dir.join("table3.md"), &md)?;
-    let json = serde_json::json!({
-        "scenario": setup.name,
-        "runs": runs,
-        "seed": args.seed,
-        "paper_settings": rows1,
-        "large_budget": rows2,
-        "large_budget_samples": large_budget,
-        "claims": { "shortest": shortest, "fastest": fastest, "ibats_faster": ibats_vs },
-        "wall_clock_s": { "paper": paper_s, "large": large_s, "total": t0.elapsed().as_secs_f64() },
-    });
-    std::fs::write(
-        out_dir.join("table3.json"),
-        serde_json::to_string_pretty(&json)?,
-    )?;
-    // Fig. 12: the best exact path of each planner (the RRT family from table 1 if any run
-    // succeeded there, else from the large-budget table).
+/// The best exact path of each planner for Fig. 12 (the RRT family from table 1 if any run
+/// succeeded there, else from the large-budget table).
+fn best_paths(tables: &Tables, large_budget: usize) -> Vec<(String, Vec<[f64; 2]>)> {
     let best_of = |records: &[RunRecord], name: &str| {
         records
             .iter()
@@ -697,15 +510,78 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
             .min_by(|a, b| a.length_m.total_cmp(&b.length_m))
             .map(|r| r.waypoints_m.clone())
     };
-    let best: Vec<(String, Vec<[f64; 2]>)> = names
+    tables
+        .names
         .iter()
         .filter_map(|n| {
-            best_of(&table1, n)
+            best_of(&tables.paper, n)
                 .map(|w| (n.clone(), w))
-                .or_else(|| best_of(&table2, n).map(|w| (format!("{n} ({large_budget})"), w)))
+                .or_else(|| best_of(&tables.large, n).map(|w| (format!("{n} ({large_budget})"), w)))
         })
-        .collect();
-    svg::save(out_dir.join("fig12.svg"), &fig12(&setup, &best))?;
+        .collect()
+}
+
+/// Everything the task writes.
+struct Results {
+    runs: usize,
+    seed: u64,
+    large_budget: usize,
+    tables: Tables,
+    rows1: Vec<Row>,
+    rows2: Vec<Row>,
+    claims: Claims,
+    /// `table3.md`.
+    md: String,
+}
+
+/// Writes `runs.jsonl`, `table3.md`, `table3.json` and `fig12.svg` under `out_dir`.
+fn write_outputs(
+    out_dir: &Path,
+    setup: &Setup,
+    results: &Results,
+    t0: Instant,
+) -> anyhow::Result<()> {
+    let Results {
+        runs,
+        seed,
+        large_budget,
+        tables,
+        rows1,
+        rows2,
+        claims,
+        md,
+    } = results;
+    let mut jsonl = String::new();
+    for r in tables.paper.iter().chain(&tables.large) {
+        jsonl.push_str(&serde_json::to_string(r)?);
+        jsonl.push('\n');
+    }
+    std::fs::write(out_dir.join("runs.jsonl"), jsonl)?;
+    std::fs::write(out_dir.join("table3.md"), md)?;
+    let json = serde_json::json!({
+        "scenario": setup.name,
+        "runs": runs,
+        "seed": seed,
+        "paper_settings": rows1,
+        "large_budget": rows2,
+        "large_budget_samples": large_budget,
+        "claims": {
+            "shortest": claims.shortest,
+            "fastest": claims.fastest,
+            "ibats_faster": claims.ibats_faster,
+        },
+        "wall_clock_s": {
+            "paper": tables.paper_s,
+            "large": tables.large_s,
+            "total": t0.elapsed().as_secs_f64(),
+        },
+    });
+    std::fs::write(
+        out_dir.join("table3.json"),
+        serde_json::to_string_pretty(&json)?,
+    )?;
+    let best = best_paths(tables, *large_budget);
+    svg::save(out_dir.join("fig12.svg"), &fig12(setup, &best))?;
     println!(
         "wrote {}/{{runs.jsonl, table3.md, table3.json, fig12.svg}}",
         out_dir.display()

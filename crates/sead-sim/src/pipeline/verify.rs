@@ -1,0 +1,106 @@
+//! The verification stage: every UAV's final path checked from its primitives alone.
+
+use sead_geom::{Pose2, Primitive, ThreatField, angle};
+use sead_rendezvous::Schedule;
+
+use super::{ARRIVAL_TOLERANCE_S, HEADING_TOLERANCE_RAD, POSITION_TOLERANCE_M};
+use crate::scenario::{ValidScenario, ValidUav};
+
+/// One UAV's verification, computed from its final primitives only.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UavCheck {
+    /// The UAV.
+    pub uav_id: String,
+    /// Largest gap between consecutive primitives, metres.
+    pub max_gap_m: f64,
+    /// Distance of the path's first point from the start, metres.
+    pub start_error_m: f64,
+    /// Distance of the path's last point from the rendezvous point, metres.
+    pub end_error_m: f64,
+    /// |final heading - attack heading|, radians.
+    pub end_heading_error_rad: f64,
+    /// Length inside the threats (inflated by the UAV's safety radius), metres (exact).
+    pub exposure_m: f64,
+    /// The scheduled speed lies in `[v_min, v_max]`.
+    pub speed_in_range: bool,
+    /// Smallest arc radius minus `v / omega` at the speed flown, metres (>= 0 is flyable).
+    pub turn_radius_slack_m: f64,
+    /// |length / speed - target arrival|, seconds.
+    pub arrival_error_s: f64,
+}
+
+impl UavCheck {
+    /// Every check holds within the tolerances of this module.
+    pub fn passed(&self) -> bool {
+        self.max_gap_m <= POSITION_TOLERANCE_M
+            && self.start_error_m <= POSITION_TOLERANCE_M
+            && self.end_error_m <= POSITION_TOLERANCE_M
+            && self.end_heading_error_rad <= HEADING_TOLERANCE_RAD
+            && self.exposure_m == 0.0
+            && self.speed_in_range
+            && self.turn_radius_slack_m >= -POSITION_TOLERANCE_M
+            && self.arrival_error_s <= ARRIVAL_TOLERANCE_S
+    }
+}
+
+/// Checks every UAV's scheduled path against its field (`fields[i]` for UAV `i`).
+pub(super) fn verify_all(
+    scenario: &ValidScenario,
+    fields: &[ThreatField],
+    schedule: &Schedule,
+) -> Vec<UavCheck> {
+    scenario
+        .uavs()
+        .iter()
+        .zip(&schedule.uavs)
+        .zip(fields)
+        .map(|((uav, s), field)| {
+            verify(uav, field, s.primitives(), s.speed_mps, s.target_arrival_s)
+        })
+        .collect()
+}
+
+/// Checks one UAV's final path from its primitives alone.
+fn verify(
+    uav: &ValidUav,
+    field: &ThreatField,
+    prims: &[Primitive],
+    speed_mps: f64,
+    target_arrival_s: f64,
+) -> UavCheck {
+    let mut max_gap_m: f64 = 0.0;
+    for pair in prims.windows(2) {
+        max_gap_m = max_gap_m.max(pair[0].end_point().distance(pair[1].start_point()));
+    }
+    let (start_error_m, end_error_m, end_heading_error_rad) = match (prims.first(), prims.last()) {
+        (Some(first), Some(last)) => {
+            let end: Pose2 = last.pose_at(last.length_m());
+            (
+                first.start_point().distance(uav.start.position),
+                end.position.distance(uav.goal.position),
+                angle::angle_diff(end.heading_rad, uav.goal.heading_rad).abs(),
+            )
+        }
+        _ => (f64::INFINITY, f64::INFINITY, f64::INFINITY),
+    };
+    let exposure_m: f64 = prims.iter().map(|p| field.exposure_m(p)).sum();
+    let min_radius_m = prims
+        .iter()
+        .filter_map(|p| match p {
+            Primitive::Arc(a) if a.length_m() > 0.0 => Some(a.radius_m),
+            _ => None,
+        })
+        .fold(f64::INFINITY, f64::min);
+    let length_m: f64 = prims.iter().map(Primitive::length_m).sum();
+    UavCheck {
+        uav_id: uav.uav_id.clone(),
+        max_gap_m,
+        start_error_m,
+        end_error_m,
+        end_heading_error_rad,
+        exposure_m,
+        speed_in_range: (uav.speed_min_mps..=uav.speed_max_mps).contains(&speed_mps),
+        turn_radius_slack_m: min_radius_m - speed_mps / uav.turn_rate_radps,
+        arrival_error_s: (length_m / speed_mps - target_arrival_s).abs(),
+    }
+}
