@@ -32,10 +32,10 @@ pub enum PpgError {
         /// What is wrong, with the value and its unit.
         reason: String,
     },
-    /// Building a Dubins chain failed.
-    #[error("dubins smoothing: {0}")]
+    /// Building a Dubins chain failed (the source says why).
+    #[error("the Dubins chain through the waypoints cannot be built")]
     Dubins(#[from] DubinsError),
-    /// The swarm method rejected the problem.
-    #[error("swarm method: {0}")]
+    /// The swarm method rejected its parameters or the problem (the source says why).
+    #[error("the swarm method rejected its parameters or the problem")]
     Swarm(#[from] SwarmError),
 }

@@ -206,6 +206,9 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             WaypointCount::Auto { min, max } => (min..=max).collect(),
         };
         // Draw the per-L seeds in order, then run in parallel: thread count independent.
+        // Each run's stream is `rng_from_seed(seed)`, not `sead_swarm::derive_rng`: the two
+        // derivations give different streams, and switching would change every swarm plan
+        // (the golden outputs of `sead plan` and Table 3) for no gain in independence.
         let seeds: Vec<u64> = counts.iter().map(|_| rng.random::<u64>()).collect();
         let stop = StopRules {
             max_iterations: Some(self.config.max_iterations),

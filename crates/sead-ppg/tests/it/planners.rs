@@ -152,3 +152,33 @@ fn rrt_family_respects_the_iteration_budget() {
         }
     }
 }
+
+#[test]
+fn the_factory_builds_every_kind_under_its_table_name() {
+    let planners = six_planners(PathObjective::Polyline);
+    for (kind, planner) in sead_ppg::PlannerKind::ALL.iter().zip(&planners) {
+        assert_eq!(planner.name(), kind.display_name());
+        assert_eq!(kind.is_swarm(), kind.display_name().ends_with("PPG"));
+    }
+}
+
+#[test]
+fn errors_do_not_print_their_source_twice() {
+    let config = sead_ppg::PlannerConfig {
+        population: 0,
+        ..Default::default()
+    };
+    for kind in [
+        sead_ppg::PlannerKind::IbatsPpg,
+        sead_ppg::PlannerKind::IpsoPpg,
+    ] {
+        let Err(err) = sead_ppg::build_planner(kind, &config) else {
+            panic!("population 0 must be rejected by {}", kind.name());
+        };
+        let source = std::error::Error::source(&err).expect("the swarm error is the source");
+        assert!(
+            !err.to_string().contains(&source.to_string()),
+            "{err} repeats {source}"
+        );
+    }
+}

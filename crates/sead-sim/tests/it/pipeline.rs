@@ -1,7 +1,7 @@
 //! The whole mission pipeline on the paper scenarios.
 
 use sead_geom::Primitive;
-use sead_ppg::PathObjective;
+use sead_ppg::{InfeasibleReason, PathObjective, PlanStatus};
 use sead_sim::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
 use sead_sim::scenario::{self, PlannerKind, ValidScenario};
 
@@ -131,4 +131,27 @@ fn bad_simulation_step_is_a_typed_error() {
             ..
         })
     ));
+}
+
+#[test]
+fn an_rrt_out_of_budget_reports_its_typed_status() {
+    let mut s = scenario::paper_sead().unwrap();
+    s.planner.method = PlannerKind::Rrt;
+    s.planner.rrt.iterations = 1;
+    match plan_mission(&s.validate().unwrap(), &PipelineOptions::default()) {
+        Err(PipelineError::NoPath {
+            uav_id,
+            planner,
+            status:
+                PlanStatus::Infeasible {
+                    reason: InfeasibleReason::BudgetExhausted { iterations, .. },
+                },
+        }) => {
+            assert_eq!(uav_id, "U1");
+            assert_eq!(planner, "RRT");
+            assert_eq!(iterations, 1);
+        }
+        Ok(plan) => panic!("one sample cannot reach the goal:\n{plan}"),
+        Err(e) => panic!("unexpected error {e}"),
+    }
 }
