@@ -10,7 +10,7 @@ use crate::{PlanOutcome, PlanRequest, Planner, PpgError};
 
 /// Step range and rule of SAS-RRT.
 ///
-/// The source of SAS-RRT (the paper's reference [38]) is not available; the rule chosen here:
+/// The source of SAS-RRT (the paper's reference \[38\]) is not available; the rule chosen here:
 /// the step from the nearest node `n` is `clamp(clearance_gain * clearance(n), min_step_m,
 /// max_step_m)`, where `clearance(n)` is the distance from `n` to the nearest threat. With the
 /// defaults (0.15 km, 0.3 km, gain 0.5) the tree takes 0.3 km steps when at least 0.6 km from

@@ -6,7 +6,7 @@
 //! stage. Stages, per UAV `i` with the stream `derive_rng(seed, i)` (so a UAV's plan does not
 //! depend on the thread count or on the other UAVs):
 //!
-//! 1. **Waypoints** ([`plan`]) with the scenario's planner, built once by
+//! 1. **Waypoints** with the scenario's planner, built once by
 //!    [`sead_ppg::build_planner`]. The swarm planners use the Dubins chain objective (beyond
 //!    the paper: the fitness measures the smoothed path and penalises its exact intrusions, so
 //!    smoothing cannot bring back an intrusion the polyline avoided).
@@ -14,12 +14,13 @@
 //!    line-of-sight pruning, since a Dubins chain through nodes 150 m apart at an 800 m turn
 //!    radius would loop at every node; then the paper's point-at-next headings, the terminal
 //!    attack heading, radius `r_max = v_max / omega`. The chain must clear the UAV's threats,
-//!    checked exactly; otherwise the plan fails with a clear error.
+//!    checked exactly; otherwise the plan fails with a clear error. Stages 1-2 give each
+//!    UAV's [`UavPath`] (module `plan`).
 //! 3. **Rendezvous** (sead-rendezvous): ETA, speed control, circling or detour.
-//! 4. **Verification** ([`verify`]), from the final primitives only: continuity, end poses,
+//! 4. **Verification** ([`UavCheck`], module `verify`), from the final primitives only: continuity, end poses,
 //!    exact exposure, speeds in range, turn radius >= v / omega at the speed flown, arrival
 //!    times.
-//! 5. **Simulation** ([`simulate`]): a time-stepped flight of every UAV at its scheduled
+//! 5. **Simulation** ([`Simulation`], module `simulate`): a time-stepped flight of every UAV at its scheduled
 //!    speed, each sample tested against the threats with the point test alone (a check that
 //!    shares no code path with the exact primitive queries), and the closest approach between
 //!    UAVs.
