@@ -206,6 +206,9 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             WaypointCount::Auto { min, max } => (min..=max).collect(),
         };
         // Draw the per-L seeds in order, then run in parallel: thread count independent.
+        // Each run's stream is `rng_from_seed(seed)`, not `sead_swarm::derive_rng`: the two
+        // derivations give different streams, and switching would change every swarm plan
+        // (the golden outputs of `sead plan` and Table 3) for no gain in independence.
         let seeds: Vec<u64> = counts.iter().map(|_| rng.random::<u64>()).collect();
         let stop = StopRules {
             max_iterations: Some(self.config.max_iterations),
@@ -216,7 +219,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             .zip(seeds.par_iter())
             .map(|(&l, &seed)| {
                 let problem = WaypointProblem::new(
-                    &field,
+                    field,
                     req.start,
                     req.goal,
                     l,
@@ -259,18 +262,18 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 stats,
             ));
         };
-        let mut outcome = PlanOutcome::checked(&field, best.waypoints, stats);
+        let mut outcome = PlanOutcome::checked(field, best.waypoints, stats);
         if outcome.status.is_exact() && self.config.objective == PathObjective::DubinsChain {
             let chain = smooth(req, &outcome.waypoints)?;
-            if chain_intersects(&field, &chain) {
+            if chain_intersects(field, &chain) {
                 outcome.status = PlanStatus::Approximate {
-                    exposure_m: chain_exposure_m(&field, &chain),
+                    exposure_m: chain_exposure_m(field, &chain),
                 };
             }
         }
         if !outcome.status.is_exact()
             && !free_space_connected(
-                &field,
+                field,
                 req.start.position,
                 req.goal.position,
                 region,
