@@ -163,6 +163,11 @@ pub struct PlanStats {
     pub iterations: usize,
     /// Wall-clock time of the plan. Measured only; it never influences the result.
     pub elapsed: Duration,
+    /// The swarm planners' convergence: the best cost of the winning run after the
+    /// initialisation (`[0]`) and after each iteration (never increases); empty for the RRT
+    /// family. Not serialised (one number per iteration).
+    #[serde(skip)]
+    pub best_cost_history: Vec<f64>,
 }
 
 /// What a planner returns.
@@ -262,5 +267,6 @@ pub(crate) fn empty_stats() -> PlanStats {
         evaluations: 0,
         iterations: 0,
         elapsed: Duration::ZERO,
+        best_cost_history: Vec::new(),
     }
 }

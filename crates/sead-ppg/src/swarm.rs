@@ -180,6 +180,7 @@ struct Run {
     waypoints: Vec<sead_geom::Point2>,
     evaluations: u64,
     iterations: usize,
+    history: Vec<f64>,
 }
 
 impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
@@ -237,6 +238,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                     waypoints: problem.decode(&result.best_x),
                     evaluations: result.evaluations,
                     iterations: result.iterations,
+                    history: result.history,
                 })
             })
             .collect();
@@ -262,6 +264,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 stats,
             ));
         };
+        stats.best_cost_history = best.history;
         let mut outcome = PlanOutcome::checked(field, best.waypoints, stats);
         if outcome.status.is_exact() && self.config.objective == PathObjective::DubinsChain {
             let chain = smooth(req, &outcome.waypoints)?;

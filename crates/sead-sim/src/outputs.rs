@@ -96,10 +96,10 @@ pub fn charts(report: &Report) -> Vec<OutputFile> {
     if !series.is_empty() {
         let chart = ConvergenceChart {
             title: format!(
-                "{}: best fitness per iteration, per UAV",
+                "{} convergence: best fitness per iteration, per UAV",
                 report.settings.planner_name
             ),
-            y_label: "best fitness (m, length + threat penalty)".to_owned(),
+            y_label: "best fitness = length + penalty (m)".to_owned(),
             series,
         };
         files.push(OutputFile::new("convergence.svg", convergence_svg(&chart)));

@@ -20,6 +20,7 @@ fn exact_outcome(waypoints: Vec<Point2>) -> PlanOutcome {
             evaluations: 0,
             iterations: 0,
             elapsed: Duration::ZERO,
+            best_cost_history: Vec::new(),
         },
         waypoints,
     }

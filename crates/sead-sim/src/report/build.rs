@@ -201,7 +201,12 @@ fn uav_report(
             tree_size: path.stats.tree_size,
             evaluations: path.stats.evaluations,
             iterations: path.stats.iterations,
-            best_fitness_per_iteration: Vec::new(),
+            best_fitness_per_iteration: path
+                .stats
+                .best_cost_history
+                .iter()
+                .map(|&c| c.is_finite().then_some(c))
+                .collect(),
         },
     }
 }

@@ -90,6 +90,10 @@ fn the_report_describes_every_uav_and_pair() {
         };
         assert!((u.dpl_after_m - u.dpl_before_m - extra).abs() < 1e-3);
         assert!(u.time_window.t_min_s <= u.time_window.t_max_s);
+        // 40 iterations: the initial best and one value per iteration, never increasing.
+        let history = &u.statistics.best_fitness_per_iteration;
+        assert_eq!(history.len(), 41, "{}", u.uav_id);
+        assert!(history.windows(2).all(|w| w[1] <= w[0]));
         let clearance = u.min_clearance.unwrap();
         assert!(clearance.time_s <= u.arrival_s);
     }
@@ -145,16 +149,29 @@ fn every_chart_of_the_report_renders_and_shows_each_uav() {
     let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
     assert_eq!(
         names,
-        ["time-windows.svg", "speeds.svg", "dpl.svg", "eta-error.svg"]
+        [
+            "time-windows.svg",
+            "speeds.svg",
+            "dpl.svg",
+            "eta-error.svg",
+            "convergence.svg"
+        ]
     );
     for f in &files {
         assert_renders(&format!("report-{}", f.name), &f.contents);
         for u in &report.uavs {
-            let needle = format!("data-uav=\"{}\"", u.uav_id);
+            let attribute = if f.name == "convergence.svg" {
+                "data-series"
+            } else {
+                "data-uav"
+            };
+            let needle = format!("{attribute}=\"{}\"", u.uav_id);
             assert!(f.contents.contains(&needle), "{}: no {}", f.name, u.uav_id);
         }
         assert!(f.contents.contains("class=\"legend\""), "{}", f.name);
-        assert!(f.contents.contains("data-text=\"UAV\""), "{}", f.name);
+        if f.name != "convergence.svg" {
+            assert!(f.contents.contains("data-text=\"UAV\""), "{}", f.name);
+        }
     }
     // The same report gives the same bytes.
     assert!(charts(report) == files);
