@@ -33,9 +33,14 @@ fn workspace_root() -> PathBuf {
 
 /// Runs `program args` in the workspace root and returns its stdout; fails on a non-zero exit.
 fn stdout_of(program: &Path, args: &[&str]) -> anyhow::Result<String> {
+    stdout_in(&workspace_root(), program, args)
+}
+
+/// [`stdout_of`] with `dir` as the working directory.
+fn stdout_in(dir: &Path, program: &Path, args: &[&str]) -> anyhow::Result<String> {
     let out = Command::new(program)
         .args(args)
-        .current_dir(workspace_root())
+        .current_dir(dir)
         .output()
         .with_context(|| format!("could not start {}", program.display()))?;
     if !out.status.success() {
@@ -117,7 +122,12 @@ fn outputs() -> anyhow::Result<Vec<Output>> {
     };
 
     let mut held = Vec::new();
-    let plan = stdout_of(&sead, &["plan"])?;
+    // The default `sead plan` writes into ./sead-out/<name>: run it in a scratch directory,
+    // so that the printed output directory is the same everywhere.
+    let plan_dir = scratch.join("plan");
+    let _ = std::fs::remove_dir_all(&plan_dir);
+    std::fs::create_dir_all(&plan_dir)?;
+    let plan = stdout_in(&plan_dir, &sead, &["plan"])?;
     held.push(Output {
         name: "plan.txt",
         text: without_timing_lines(&plan, &["Planned in"]),

@@ -38,6 +38,7 @@ pub mod outputs;
 pub mod pipeline;
 pub mod plan;
 pub mod report;
+pub mod run;
 pub mod scenario;
 pub mod summary;
 pub mod trajectory;

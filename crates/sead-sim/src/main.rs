@@ -1,212 +1,129 @@
-//! The `sead` command: check, describe and plan SEAD scenarios.
+//! The `sead` command: check, describe, plan and draw SEAD scenarios.
+
+mod cli;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{ArgAction, Parser, Subcommand, ValueEnum};
+
+/// The exit codes, as `--help` lists them.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  done (for plan: planned and verified)
+  1  the scenario is invalid
+  2  a file could not be read or written, or the command line is wrong
+  3  no feasible plan (a planner found no path, or the rendezvous failed)
+  4  planned, but a verification check failed";
 
 /// Multi-UAV spatiotemporal cooperative path planning for SEAD missions.
 #[derive(Debug, Parser)]
-#[command(name = "sead", version, about)]
+#[command(name = "sead", version, about, after_help = EXIT_CODES)]
 struct Cli {
+    /// Print errors only (no progress bar, no summary).
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    quiet: bool,
+    /// More detail on stderr: -v for each stage and UAV, -vv for debugging.
+    #[arg(short, long, global = true, action = ArgAction::Count)]
+    verbose: u8,
     #[command(subcommand)]
     command: Command,
+}
+
+/// What `sead plan` writes to stdout.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Format {
+    /// The mission table and where the output files went.
+    Text,
+    /// The report (`report.json`) alone, and no file is written.
+    Json,
 }
 
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Validate a scenario file and print its summary, or every problem found.
     Check {
-        /// The scenario file (RON).
+        /// The scenario file (RON, or JSON with a `.json` name).
         file: PathBuf,
     },
-    /// Print the JSON schema of the scenario format.
-    Schema,
-    /// Plan, coordinate, verify and simulate a mission (default: the embedded paper scenario).
-    Plan {
-        /// The scenario file (RON); omit to plan the embedded paper scenario.
-        file: Option<PathBuf>,
-        /// Time step of the flight simulation, seconds.
-        #[arg(long, default_value_t = 0.5)]
-        step_s: f64,
-        /// Optimise the waypoint polyline as the paper does (Eq. 15) instead of the smoothed
-        /// Dubins path; smoothing may then enter a threat, which is reported as an error.
+    /// Print the JSON schema of the scenario format, or of the report with --report.
+    Schema {
+        /// The schema of `report.json` instead of the scenario's.
         #[arg(long)]
-        polyline_objective: bool,
+        report: bool,
+    },
+    /// Plan, coordinate, verify and simulate a mission (default: the embedded paper
+    /// scenario), and write the report, the trajectory, a summary and the pictures.
+    #[command(after_help = EXIT_CODES)]
+    Plan(PlanArgs),
+    /// Redraw every picture of a report (no planning): map, time windows, speeds, DPL, ETA
+    /// error, convergence.
+    Render {
+        /// The report (`report.json` written by `sead plan`).
+        report: PathBuf,
+        /// Where to write the pictures (default: the report's directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Print each UAV's threat-free Dubins bound and flight-time window (no planning).
     Bounds {
-        /// The scenario file (RON); omit for the embedded paper scenario.
+        /// The scenario file (RON or JSON); omit for the embedded paper scenario.
         file: Option<PathBuf>,
     },
+}
+
+/// The arguments of `sead plan`.
+#[derive(Debug, clap::Args)]
+struct PlanArgs {
+    /// The scenario file (RON, or JSON with a `.json` name); omit to plan the embedded
+    /// paper scenario.
+    file: Option<PathBuf>,
+    /// The output directory (default: sead-out/<scenario name>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// `text`: the mission table on stdout and the files in the output directory; `json`:
+    /// the report on stdout and nothing else.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+    /// Master seed, replacing the scenario's `planner.seed`.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Planner, replacing the scenario's `planner.method`: IbatsPpg, IpsoPpg, Rrt, Berrt,
+    /// SasRrt or RrtStar (the table names such as IBats-PPG work too).
+    #[arg(long, value_parser = parse_planner)]
+    planner: Option<sead_ppg::PlannerKind>,
+    /// Swarm population, replacing the scenario's `planner.population`.
+    #[arg(long)]
+    population: Option<u32>,
+    /// Iterations, replacing the scenario's `planner.iterations` (swarm planners) or
+    /// `planner.rrt.iterations` (RRT family).
+    #[arg(long)]
+    iterations: Option<u32>,
+    /// Time step of the flight simulation and of trajectory.csv, seconds.
+    #[arg(long, default_value_t = 0.5)]
+    step_s: f64,
+    /// Optimise the waypoint polyline as the paper does (Eq. 15) instead of the smoothed
+    /// Dubins path; smoothing may then enter a threat, which is reported as an error.
+    #[arg(long)]
+    polyline_objective: bool,
+    /// Fail verification (exit code 4) when two UAVs come closer than this while both fly,
+    /// metres.
+    #[arg(long)]
+    min_separation_m: Option<f64>,
+}
+
+fn parse_planner(name: &str) -> Result<sead_ppg::PlannerKind, String> {
+    sead_sim::run::planner_by_name(name).ok_or_else(|| {
+        let names: Vec<&str> = sead_ppg::PlannerKind::ALL
+            .iter()
+            .map(|k| k.name())
+            .collect();
+        format!("unknown planner {name:?}; one of {}", names.join(", "))
+    })
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match sead_sim_cli::run(cli.command) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(code) => code,
-    }
-}
-
-mod sead_sim_cli {
-    use std::path::Path;
-    use std::process::ExitCode;
-
-    use std::time::Instant;
-
-    use miette::{LabeledSpan, NamedSource, Report};
-    use sead_ppg::PathObjective;
-    use sead_sim::pipeline::{PipelineOptions, plan_mission};
-    use sead_sim::plan::plan;
-    use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, ValidScenario};
-    use sead_sim::summary::Summary;
-    use sead_sim::{Problem, ScenarioError};
-
-    use super::Command;
-
-    pub(super) fn run(command: Command) -> Result<(), ExitCode> {
-        match command {
-            Command::Check { file } => {
-                let valid = load(&file)?;
-                print!("{}", Summary(&valid));
-                println!("ok: {} is valid", valid.origin_name());
-                Ok(())
-            }
-            Command::Schema => {
-                println!("{}", scenario::json_schema());
-                Ok(())
-            }
-            Command::Plan {
-                file,
-                step_s,
-                polyline_objective,
-            } => {
-                let valid = load_or_default(file.as_deref())?;
-                let options = PipelineOptions {
-                    simulation_step_s: step_s,
-                    swarm_objective: if polyline_objective {
-                        PathObjective::Polyline
-                    } else {
-                        PathObjective::DubinsChain
-                    },
-                };
-                let started = Instant::now();
-                match plan_mission(&valid, &options) {
-                    Ok(mission) => {
-                        print!("{mission}");
-                        println!("Planned in {:.2} s", started.elapsed().as_secs_f64());
-                        if mission.verified() {
-                            Ok(())
-                        } else {
-                            Err(ExitCode::FAILURE)
-                        }
-                    }
-                    Err(e) => {
-                        let mut message = format!("planning failed: {e}");
-                        let mut source = std::error::Error::source(&e);
-                        while let Some(cause) = source {
-                            message.push_str(&format!("\n  caused by: {cause}"));
-                            source = cause.source();
-                        }
-                        eprintln!("{:?}", Report::msg(message));
-                        Err(ExitCode::FAILURE)
-                    }
-                }
-            }
-            Command::Bounds { file } => {
-                let valid = load_or_default(file.as_deref())?;
-                match plan(&valid) {
-                    Ok(p) => {
-                        print!("{p}");
-                        Ok(())
-                    }
-                    Err(e) => {
-                        eprintln!("{:?}", Report::msg(format!("planning failed: {e}")));
-                        Err(ExitCode::FAILURE)
-                    }
-                }
-            }
-        }
-    }
-
-    fn load_or_default(file: Option<&Path>) -> Result<ValidScenario, ExitCode> {
-        match file {
-            Some(file) => load(file),
-            None => validate_text(PAPER_SEAD_RON, PAPER_SEAD_NAME),
-        }
-    }
-
-    fn load(file: &Path) -> Result<ValidScenario, ExitCode> {
-        let name = file.display().to_string();
-        match std::fs::read_to_string(file) {
-            Ok(text) => validate_text(&text, &name),
-            Err(e) => {
-                let report = Report::msg(format!("cannot read scenario file {name}: {e}"));
-                eprintln!("{report:?}");
-                Err(ExitCode::from(2))
-            }
-        }
-    }
-
-    fn validate_text(text: &str, name: &str) -> Result<ValidScenario, ExitCode> {
-        let result =
-            scenario::parse_str(text, name).and_then(|s| s.validate().map_err(ScenarioError::from));
-        match result {
-            Ok(v) => Ok(v),
-            Err(ScenarioError::Parse(problem)) => {
-                render(text, name, &[&problem]);
-                Err(ExitCode::FAILURE)
-            }
-            Err(ScenarioError::Invalid(errors)) => {
-                eprintln!(
-                    "error: {} problem{} in {}",
-                    errors.problems.len(),
-                    if errors.problems.len() == 1 { "" } else { "s" },
-                    name
-                );
-                render(text, name, &errors.problems.iter().collect::<Vec<_>>());
-                Err(ExitCode::FAILURE)
-            }
-            Err(e) => {
-                eprintln!("{:?}", Report::msg(e.to_string()));
-                Err(ExitCode::FAILURE)
-            }
-        }
-    }
-
-    /// Prints each problem once: a plain `file:line:col: path: message` line (easy to grep)
-    /// and a miette snippet of the source around it.
-    fn render(text: &str, name: &str, problems: &[&Problem]) {
-        for &p in problems {
-            eprintln!("{p}");
-            let Some(loc) = p.location else { continue };
-            let label = if p.field_path.is_empty() {
-                "here".to_owned()
-            } else {
-                p.field_path.clone()
-            };
-            let start = floor_char_boundary(text, loc.offset);
-            let mut end = (start + loc.len.max(1)).min(text.len());
-            while !text.is_char_boundary(end) {
-                end += 1;
-            }
-            let report = miette::miette!(
-                labels = vec![LabeledSpan::at(start..end, label)],
-                "{}",
-                p.kind
-            )
-            .with_source_code(NamedSource::new(name, text.to_owned()));
-            eprintln!("{report:?}");
-        }
-    }
-
-    /// The largest char boundary of `text` at or before `offset`.
-    fn floor_char_boundary(text: &str, offset: usize) -> usize {
-        let mut i = offset.min(text.len());
-        while !text.is_char_boundary(i) {
-            i -= 1;
-        }
-        i
-    }
+    cli::init_logging(cli.quiet, cli.verbose);
+    cli::run(cli.command, cli.quiet)
 }

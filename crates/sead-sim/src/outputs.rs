@@ -260,6 +260,17 @@ fn checks_markdown(out: &mut String, report: &Report) {
             yes_no(c.passed),
         );
     }
+    if let Some(d) = report.settings.min_separation_m {
+        let _ = writeln!(
+            out,
+            "\nRequired separation between flying UAVs: {d:.1} m, {}.",
+            if report.outcome.separation_held {
+                "kept"
+            } else {
+                "**not kept**"
+            }
+        );
+    }
     if let Some(c) = report
         .closest_approaches
         .iter()

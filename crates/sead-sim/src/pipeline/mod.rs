@@ -167,6 +167,49 @@ impl MissionPlan {
     }
 }
 
+/// What [`plan_mission_observed`] reports as it goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Progress<'a> {
+    /// The planning stage starts for this many UAVs.
+    PlanningStarted {
+        /// Number of UAVs.
+        uavs: usize,
+    },
+    /// One UAV's flyable path is done (in any order: UAVs are planned in parallel).
+    UavPlanned {
+        /// The UAV.
+        uav_id: &'a str,
+        /// It has a flyable path (otherwise the mission fails with its error).
+        ok: bool,
+    },
+    /// A later stage starts.
+    Stage(Stage),
+}
+
+/// The stages after planning.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Stage {
+    /// The cooperative rendezvous.
+    Rendezvous,
+    /// The independent verification.
+    Verification,
+    /// The flight simulation.
+    Simulation,
+}
+
+impl Stage {
+    /// The stage in words.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Rendezvous => "rendezvous",
+            Stage::Verification => "verification",
+            Stage::Simulation => "simulation",
+        }
+    }
+}
+
 /// Plans, coordinates, verifies and simulates `scenario`.
 ///
 /// # Errors
@@ -174,6 +217,19 @@ impl MissionPlan {
 pub fn plan_mission(
     scenario: &ValidScenario,
     options: &PipelineOptions,
+) -> Result<MissionPlan, PipelineError> {
+    plan_mission_observed(scenario, options, &|_| {})
+}
+
+/// [`plan_mission`], telling `observer` about each UAV planned and each stage started (for
+/// a progress bar); the result is the same.
+///
+/// # Errors
+/// As [`plan_mission`].
+pub fn plan_mission_observed(
+    scenario: &ValidScenario,
+    options: &PipelineOptions,
+    observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<MissionPlan, PipelineError> {
     if !(options.simulation_step_s.is_finite() && options.simulation_step_s > 0.0) {
         return Err(PipelineError::InvalidOption {
@@ -190,9 +246,15 @@ pub fn plan_mission(
         .iter()
         .map(|uav| uav_field(scenario, uav))
         .collect();
-    let paths = plan::plan_paths(scenario, options.swarm_objective, &fields)?;
+    observer(Progress::PlanningStarted {
+        uavs: scenario.uavs().len(),
+    });
+    let paths = plan::plan_paths(scenario, options.swarm_objective, &fields, observer)?;
+    observer(Progress::Stage(Stage::Rendezvous));
     let schedule = coordinate_arrival(scenario, &fields, &paths)?;
+    observer(Progress::Stage(Stage::Verification));
     let checks = verify::verify_all(scenario, &fields, &schedule);
+    observer(Progress::Stage(Stage::Simulation));
     let simulation = simulate::simulate(scenario, &fields, &schedule, options.simulation_step_s);
     Ok(MissionPlan {
         scenario_name: scenario.name().to_owned(),

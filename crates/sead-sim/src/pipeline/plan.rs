@@ -10,7 +10,7 @@ use sead_ppg::{
 };
 use sead_swarm::derive_rng;
 
-use super::PipelineError;
+use super::{PipelineError, Progress};
 use crate::scenario::{PlannerSettings, ValidScenario, ValidUav};
 
 /// One UAV's planning result, before the rendezvous.
@@ -64,6 +64,7 @@ pub(super) fn plan_paths(
     scenario: &ValidScenario,
     swarm_objective: PathObjective,
     fields: &[ThreatField],
+    observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<Vec<UavPath>, PipelineError> {
     let settings = scenario.planner();
     // Planners are immutable and Sync: one serves every UAV.
@@ -78,7 +79,14 @@ pub(super) fn plan_paths(
         .uavs()
         .par_iter()
         .zip(fields)
-        .map(|(uav, field)| plan_uav(scenario, planner.as_ref(), field, uav))
+        .map(|(uav, field)| {
+            let planned = plan_uav(scenario, planner.as_ref(), field, uav);
+            observer(Progress::UavPlanned {
+                uav_id: &uav.uav_id,
+                ok: planned.is_ok(),
+            });
+            planned
+        })
         .collect::<Vec<_>>()
         .into_iter()
         .collect()

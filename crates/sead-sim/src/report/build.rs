@@ -27,6 +27,8 @@ pub struct ReportInput<'a> {
     pub options: &'a PipelineOptions,
     /// The command-line overrides applied.
     pub overrides: &'a [Override],
+    /// The separation required between two flying UAVs, metres.
+    pub min_separation_m: Option<f64>,
     /// The planned mission.
     pub plan: &'a MissionPlan,
 }
@@ -94,6 +96,10 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .iter()
         .map(|s| s.uav_id.as_str())
         .collect();
+    let approaches = closest_approaches(&ids, &flights);
+    let separation_held = input
+        .min_separation_m
+        .is_none_or(|d| approaches.iter().all(|c| c.distance_m >= d));
     let report = Report {
         format_version: FORMAT_VERSION,
         generator: Generator::this_crate(),
@@ -114,10 +120,12 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
                 _ => SwarmObjective::DubinsChain,
             },
             simulation_step_s: step_s,
+            min_separation_m: input.min_separation_m,
             overrides: input.overrides.to_vec(),
         },
         outcome: Outcome {
-            verified: plan.verified(),
+            verified: plan.verified() && separation_held,
+            separation_held,
             reference_time_s: plan.schedule.reference_s,
             max_eta_error_s: plan.schedule.max_eta_error_s(),
             min_clearance_m,
@@ -125,7 +133,7 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
             samples_in_threat,
         },
         uavs,
-        closest_approaches: closest_approaches(&ids, &flights),
+        closest_approaches: approaches,
         statistics,
     };
     (report, flights)

@@ -105,6 +105,9 @@ pub struct RunSettings {
     pub swarm_objective: SwarmObjective,
     /// Time step of the flight simulation and of `trajectory.csv`, seconds.
     pub simulation_step_s: f64,
+    /// The distance two flying UAVs had to keep (`--min-separation-m`), metres; `null` when
+    /// none was required.
+    pub min_separation_m: Option<f64>,
     /// The command-line options that replaced a scenario value, in the order given.
     pub overrides: Vec<Override>,
 }
@@ -131,8 +134,12 @@ pub struct Override {
 /// The mission's outcome.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Outcome {
-    /// Every verification check held and no simulated sample entered a threat.
+    /// Every verification check held, no simulated sample entered a threat, and the
+    /// required separation (if any) was kept.
     pub verified: bool,
+    /// No two UAVs came closer than `settings.min_separation_m` (true when none was
+    /// required).
+    pub separation_held: bool,
     /// The common reference time: the ETA (simultaneous arrival, paper Eq. 19) or the
     /// sequential reference, seconds.
     pub reference_time_s: f64,
@@ -427,8 +434,8 @@ pub struct Timings {
     pub format_version: u32,
     /// The whole `plan_mission` call, seconds.
     pub total_s: f64,
-    /// Per UAV (scenario order): its planner's time, seconds.
-    pub planning_s: Vec<UavTiming>,
+    /// Per UAV (scenario order): its planner's time.
+    pub uavs: Vec<UavTiming>,
 }
 
 /// One UAV's planning time.
@@ -437,7 +444,7 @@ pub struct UavTiming {
     /// The UAV.
     pub uav_id: String,
     /// Its planner's wall-clock time, seconds.
-    pub seconds: f64,
+    pub planning_s: f64,
 }
 
 /// Why a report could not be read.

@@ -55,7 +55,8 @@ fn schema_prints_json() {
 
 #[test]
 fn plan_without_a_file_plans_the_embedded_paper_scenario() {
-    let out = sead(&["plan"]);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sead-it/embedded");
+    let out = sead(&["plan", "--out", dir.to_str().unwrap()]);
     assert!(
         out.status.success(),
         "{}",
@@ -81,7 +82,13 @@ fn bounds_prints_the_threat_free_dubins_windows() {
 #[test]
 fn plan_with_a_file_plans_that_file() {
     let path = fixtures_dir().join("scenarios/paper-table3.ron");
-    let out = sead(&["plan", path.to_str().unwrap()]);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sead-it/table3");
+    let out = sead(&[
+        "plan",
+        path.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("paper-table3"));
 }

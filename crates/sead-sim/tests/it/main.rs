@@ -8,6 +8,7 @@ mod cli;
 mod fixtures;
 mod format;
 mod invalid;
+mod outputs;
 mod pipeline;
 mod plan;
 mod props;

@@ -42,6 +42,7 @@ fn build(threads: usize) -> (Report, Vec<Vec<FlightSample>>) {
         scenario: &valid,
         options: &options,
         overrides: &overrides,
+        min_separation_m: None,
         plan: &plan,
     })
 }
@@ -183,9 +184,9 @@ fn the_data_files_hold_the_table_and_the_samples() {
     let timings = Timings {
         format_version: FORMAT_VERSION,
         total_s: 1.0,
-        planning_s: vec![UavTiming {
+        uavs: vec![UavTiming {
             uav_id: "U1".into(),
-            seconds: 0.5,
+            planning_s: 0.5,
         }],
     };
     let files = data_files(report, &timings, flights);

@@ -1,0 +1,272 @@
+//! The commands of the `sead` binary: reading scenarios with readable errors, the exit
+//! codes, logging, and each subcommand.
+
+mod plan;
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use miette::{LabeledSpan, NamedSource, Report};
+use sead_sim::plan::plan as dubins_bounds;
+use sead_sim::report::{self, Report as MissionReport};
+use sead_sim::run::pictures;
+use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario, ValidScenario};
+use sead_sim::summary::Summary;
+use sead_sim::{Problem, ScenarioError, ValidationErrors, outputs};
+
+use crate::Command;
+
+/// Why a command stopped; each has its exit code (listed in `--help`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// The scenario is invalid (1).
+    Invalid,
+    /// A file could not be read or written (2).
+    Io,
+    /// No feasible plan (3).
+    Infeasible,
+    /// Planned, but a verification check failed (4).
+    Verification,
+}
+
+impl Failure {
+    fn exit_code(self) -> ExitCode {
+        ExitCode::from(match self {
+            Failure::Invalid => 1,
+            Failure::Io => 2,
+            Failure::Infeasible => 3,
+            Failure::Verification => 4,
+        })
+    }
+}
+
+/// Sets up `tracing` on stderr: errors only with `-q`, warnings by default, then stages and
+/// UAVs (`-v`) and debugging detail (`-vv`).
+pub fn init_logging(quiet: bool, verbose: u8) {
+    let level = match (quiet, verbose) {
+        (true, _) => tracing::Level::ERROR,
+        (false, 0) => tracing::Level::WARN,
+        (false, 1) => tracing::Level::INFO,
+        (false, _) => tracing::Level::DEBUG,
+    };
+    let _ = tracing_subscriber::fmt()
+        .with_max_level(level)
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .without_time()
+        .try_init();
+}
+
+/// Runs `command`; `quiet` silences everything but errors.
+pub fn run(command: Command, quiet: bool) -> ExitCode {
+    let result = match command {
+        Command::Check { file } => check(&file, quiet),
+        Command::Schema { report } => {
+            if report {
+                print!("{}", report::json_schema());
+            } else {
+                println!("{}", scenario::json_schema());
+            }
+            Ok(())
+        }
+        Command::Plan(args) => plan::plan(&args, quiet),
+        Command::Render { report, out } => render(&report, out.as_deref(), quiet),
+        Command::Bounds { file } => bounds(file.as_deref()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => failure.exit_code(),
+    }
+}
+
+fn check(file: &Path, quiet: bool) -> Result<(), Failure> {
+    let source = read_source(Some(file))?;
+    let valid = source.parse().and_then(|s| source.validate(&s))?;
+    if !quiet {
+        print!("{}", Summary(&valid));
+        println!("ok: {} is valid", valid.origin_name());
+    }
+    Ok(())
+}
+
+fn bounds(file: Option<&Path>) -> Result<(), Failure> {
+    let source = read_source(file)?;
+    let valid = source.parse().and_then(|s| source.validate(&s))?;
+    match dubins_bounds(&valid) {
+        Ok(p) => {
+            print!("{p}");
+            Ok(())
+        }
+        Err(e) => {
+            error(&format!("no Dubins bound: {e}"));
+            Err(Failure::Infeasible)
+        }
+    }
+}
+
+fn render(report_path: &Path, out: Option<&Path>, quiet: bool) -> Result<(), Failure> {
+    let name = report_path.display().to_string();
+    let text = std::fs::read_to_string(report_path).map_err(|e| {
+        error(&format!("cannot read the report {name}: {e}"));
+        Failure::Io
+    })?;
+    let report = MissionReport::from_json(&text).map_err(|e| {
+        error(&format!("{name}: {e}"));
+        Failure::Invalid
+    })?;
+    let files = pictures(&report).map_err(|e| {
+        error(&format!(
+            "{name}: the scenario in the report is invalid: {e}"
+        ));
+        Failure::Invalid
+    })?;
+    let dir = out.map_or_else(
+        || {
+            report_path
+                .parent()
+                .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+        },
+        Path::to_path_buf,
+    );
+    write_outputs(&dir, &files)?;
+    if !quiet {
+        println!("{}", wrote_line(&dir, &files));
+    }
+    Ok(())
+}
+
+/// Writes `files` into `dir`, or says why not.
+pub fn write_outputs(dir: &Path, files: &[outputs::OutputFile]) -> Result<(), Failure> {
+    outputs::write_files(dir, files).map_err(|e| {
+        error(&format!("cannot write into {}: {e}", dir.display()));
+        Failure::Io
+    })
+}
+
+/// `Wrote 3 files to DIR: a, b, c`.
+pub fn wrote_line(dir: &Path, files: &[outputs::OutputFile]) -> String {
+    let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+    format!(
+        "Wrote {} file{} to {}: {}",
+        files.len(),
+        if files.len() == 1 { "" } else { "s" },
+        dir.display(),
+        names.join(", ")
+    )
+}
+
+/// Prints `message` as an error on stderr.
+pub fn error(message: &str) {
+    eprintln!("{:?}", Report::msg(message.to_owned()));
+}
+
+/// The text of a scenario and the name it goes by in messages.
+pub struct Source {
+    /// The text.
+    pub text: String,
+    /// The file name (or `<embedded>/paper-sead.ron`).
+    pub name: String,
+    /// The file name without its directory (recorded in the report).
+    pub file_name: String,
+}
+
+/// Reads the scenario `file`, or the embedded paper scenario without one.
+pub fn read_source(file: Option<&Path>) -> Result<Source, Failure> {
+    let Some(file) = file else {
+        return Ok(Source {
+            text: PAPER_SEAD_RON.to_owned(),
+            name: PAPER_SEAD_NAME.to_owned(),
+            file_name: PAPER_SEAD_NAME.to_owned(),
+        });
+    };
+    let name = file.display().to_string();
+    match std::fs::read_to_string(file) {
+        Ok(text) => Ok(Source {
+            text,
+            file_name: file
+                .file_name()
+                .map_or_else(|| name.clone(), |n| n.to_string_lossy().into_owned()),
+            name,
+        }),
+        Err(e) => {
+            error(&format!("cannot read scenario file {name}: {e}"));
+            Err(Failure::Io)
+        }
+    }
+}
+
+impl Source {
+    /// Parses the text, printing the problem when it does not parse.
+    pub fn parse(&self) -> Result<Scenario, Failure> {
+        match scenario::parse_str(&self.text, &self.name) {
+            Ok(s) => Ok(s),
+            Err(ScenarioError::Parse(problem)) => {
+                self.show(&[&problem]);
+                Err(Failure::Invalid)
+            }
+            Err(e) => {
+                error(&e.to_string());
+                Err(Failure::Invalid)
+            }
+        }
+    }
+
+    /// Validates `scenario`, printing every problem when it is invalid.
+    pub fn validate(&self, scenario: &Scenario) -> Result<ValidScenario, Failure> {
+        scenario.validate().map_err(|errors| self.invalid(&errors))
+    }
+
+    /// Prints every problem of `errors`.
+    pub fn invalid(&self, errors: &ValidationErrors) -> Failure {
+        let n = errors.problems.len();
+        eprintln!(
+            "error: {n} problem{} in {}",
+            if n == 1 { "" } else { "s" },
+            self.name
+        );
+        self.show(&errors.problems.iter().collect::<Vec<_>>());
+        Failure::Invalid
+    }
+
+    /// Prints each problem once: a plain `file:line:col: path: message` line (easy to grep)
+    /// and a miette snippet of the source around it.
+    fn show(&self, problems: &[&Problem]) {
+        let text = &self.text;
+        for &p in problems {
+            eprintln!("{p}");
+            let Some(loc) = p.location else { continue };
+            let label = if p.field_path.is_empty() {
+                "here".to_owned()
+            } else {
+                p.field_path.clone()
+            };
+            let start = floor_char_boundary(text, loc.offset);
+            let mut end = (start + loc.len.max(1)).min(text.len());
+            while !text.is_char_boundary(end) {
+                end += 1;
+            }
+            let report = miette::miette!(
+                labels = vec![LabeledSpan::at(start..end, label)],
+                "{}",
+                p.kind
+            )
+            .with_source_code(NamedSource::new(&self.name, text.clone()));
+            eprintln!("{report:?}");
+        }
+    }
+}
+
+/// The largest char boundary of `text` at or before `offset`.
+fn floor_char_boundary(text: &str, offset: usize) -> usize {
+    let mut i = offset.min(text.len());
+    while !text.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+/// stderr is a terminal (a progress bar is drawn only then).
+pub fn stderr_is_terminal() -> bool {
+    std::io::stderr().is_terminal()
+}
