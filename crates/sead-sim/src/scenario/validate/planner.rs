@@ -1,0 +1,57 @@
+//! Planner step: the planner settings and the arrival offsets.
+
+use super::checker::Checker;
+use super::uavs::UavIds;
+use crate::error::ProblemKind;
+use crate::scenario::{ArrivalMode, Scenario};
+
+/// Checks the planner settings: counts at least their minimum, steps positive and ordered.
+pub(super) fn check_planner(s: &Scenario, cx: &mut Checker<'_>) {
+    let p = &s.planner;
+    cx.at_least("planner.waypoints", p.waypoints.into(), 1);
+    cx.at_least("planner.population", p.population.into(), 2);
+    cx.at_least("planner.iterations", p.iterations.into(), 1);
+    cx.at_least("planner.rrt.iterations", p.rrt.iterations.into(), 1);
+    let step = cx.positive("planner.rrt.step_m".into(), p.rrt.step_m, "m");
+    let max_step = cx.positive("planner.rrt.max_step_m".into(), p.rrt.max_step_m, "m");
+    if let (Some(step_m), Some(max_step_m)) = (step, max_step)
+        && max_step_m < step_m
+    {
+        cx.push(
+            "planner.rrt.max_step_m".into(),
+            ProblemKind::StepRangeReversed { step_m, max_step_m },
+        );
+    }
+    cx.positive(
+        "planner.rrt.goal_tolerance_m".into(),
+        p.rrt.goal_tolerance_m,
+        "m",
+    );
+}
+
+/// Checks the arrival offsets (finite, >= 0, known UAVs) and returns each UAV's offset,
+/// seconds, in UAV order (0 where none is given).
+pub(super) fn check_arrival(s: &Scenario, cx: &mut Checker<'_>, ids: &UavIds<'_>) -> Vec<f64> {
+    let mut offsets = vec![0.0; s.uavs.len()];
+    if let ArrivalMode::Offsets { offsets_s } = &s.arrival {
+        for (uav_id, &value) in offsets_s {
+            let path = format!("arrival.offsets_s.{uav_id}");
+            let v = cx.non_negative(path.clone(), value, "s");
+            match ids.index_of(uav_id) {
+                None => cx.push(
+                    path,
+                    ProblemKind::UnknownUav {
+                        uav_id: uav_id.clone(),
+                        known: ids.known().to_owned(),
+                    },
+                ),
+                Some(u) => {
+                    if let (Some(v), Some(slot)) = (v, offsets.get_mut(u)) {
+                        *slot = v;
+                    }
+                }
+            }
+        }
+    }
+    offsets
+}

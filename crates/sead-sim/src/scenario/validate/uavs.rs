@@ -1,0 +1,198 @@
+//! UAV steps: each UAV's id, start pose, speed range, turn rate and safety radius; and,
+//! once targets are read, that every UAV is assigned and starts outside every threat.
+
+use std::collections::HashMap;
+
+use sead_geom::{Pose2, Threat};
+
+use super::ValidArea;
+use super::checker::Checker;
+use super::threats::check_outside_threats;
+use crate::error::ProblemKind;
+use crate::scenario::Scenario;
+
+/// The UAV ids of a scenario: where each is first used, and the list shown when an unknown
+/// id is named.
+pub(super) struct UavIds<'s> {
+    /// Index of the first UAV with each id.
+    first_index: HashMap<&'s str, usize>,
+    /// The distinct ids in file order, comma-separated.
+    known: String,
+}
+
+impl<'s> UavIds<'s> {
+    /// The ids of `s.uavs`.
+    pub(super) fn of(s: &'s Scenario) -> Self {
+        let mut first_index = HashMap::new();
+        let mut known: Vec<&str> = Vec::with_capacity(s.uavs.len());
+        for (i, u) in s.uavs.iter().enumerate() {
+            first_index.entry(u.uav_id.as_str()).or_insert(i);
+            if !known.contains(&u.uav_id.as_str()) {
+                known.push(&u.uav_id);
+            }
+        }
+        UavIds {
+            first_index,
+            known: known.join(", "),
+        }
+    }
+
+    /// Index of the first UAV named `uav_id`.
+    pub(super) fn index_of(&self, uav_id: &str) -> Option<usize> {
+        self.first_index.get(uav_id).copied()
+    }
+
+    /// The known ids, comma-separated.
+    pub(super) fn known(&self) -> &str {
+        &self.known
+    }
+}
+
+/// The speed range `[v_min, v_max]` of a UAV, checked: `0 < v_min <= v_max`, m/s.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct SpeedRange {
+    /// v_min, m/s.
+    pub(super) min_speed_mps: f64,
+    /// v_max, m/s.
+    pub(super) max_speed_mps: f64,
+}
+
+/// Which rendezvous point a UAV is assigned to.
+#[derive(Clone, Debug)]
+pub(super) struct Assignment {
+    /// Index of the target in the file's `targets`.
+    pub(super) target_index: usize,
+    /// The goal pose (rendezvous point and attack heading), `None` when either has a problem.
+    pub(super) goal: Option<Pose2>,
+    /// Field path of the rendezvous entry's `uav_id`, named when a second one claims the UAV.
+    pub(super) field_path: String,
+}
+
+/// One UAV as far as it checked: `None` for every part with a problem.
+pub(super) struct UavDraft {
+    /// Start pose.
+    pub(super) start: Option<Pose2>,
+    /// Speed range.
+    pub(super) speed: Option<SpeedRange>,
+    /// Turn rate omega, rad/s.
+    pub(super) turn_rate_radps: Option<f64>,
+    /// Safety radius, metres (0 when the file gives none).
+    pub(super) safety_radius_m: Option<f64>,
+    /// Its rendezvous point, set by the target step.
+    pub(super) assignment: Option<Assignment>,
+}
+
+/// Checks every UAV of `s`, in file order.
+pub(super) fn check_uavs(
+    s: &Scenario,
+    cx: &mut Checker<'_>,
+    ids: &UavIds<'_>,
+    area: Option<ValidArea>,
+) -> Vec<UavDraft> {
+    if s.uavs.is_empty() {
+        cx.push("uavs".into(), ProblemKind::Empty { what: "UAV" });
+    }
+    let mut drafts = Vec::with_capacity(s.uavs.len());
+    for (i, u) in s.uavs.iter().enumerate() {
+        let path = format!("uavs[{i}]");
+        if let Some(first) = ids.index_of(&u.uav_id)
+            && first != i
+        {
+            cx.push(
+                format!("{path}.uav_id"),
+                ProblemKind::DuplicateId {
+                    what: "UAV",
+                    id: u.uav_id.clone(),
+                    first_path: format!("uavs[{first}].uav_id"),
+                },
+            );
+        }
+        let pos_path = format!("{path}.start.position_m");
+        let position = cx.point(&pos_path, u.start.position_m);
+        if let Some(p) = position {
+            cx.in_area(&pos_path, p, area);
+        }
+        let heading = cx.heading(
+            &format!("{path}.start"),
+            "heading",
+            u.start.heading_deg,
+            u.start.heading_rad,
+        );
+        let speed = check_speed_range(cx, &path, u.speed_range_mps);
+        let turn_rate_radps = cx.positive(
+            format!("{path}.turn_rate_radps"),
+            u.turn_rate_radps,
+            "rad/s",
+        );
+        let safety_radius_m = match u.safety_radius_m {
+            Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
+            None => Some(0.0),
+        };
+        drafts.push(UavDraft {
+            start: position.zip(heading).map(|(p, h)| Pose2::at(p, h)),
+            speed,
+            turn_rate_radps,
+            safety_radius_m,
+            assignment: None,
+        });
+    }
+    drafts
+}
+
+/// The speed range of UAV `path`: both speeds positive, `v_min <= v_max`.
+fn check_speed_range(cx: &mut Checker<'_>, path: &str, range_mps: [f64; 2]) -> Option<SpeedRange> {
+    let speed_path = format!("{path}.speed_range_mps");
+    let v_min = cx.positive(format!("{speed_path}[0]"), range_mps[0], "m/s");
+    let v_max = cx.positive(format!("{speed_path}[1]"), range_mps[1], "m/s");
+    match (v_min, v_max) {
+        (Some(lo), Some(hi)) if lo <= hi => Some(SpeedRange {
+            min_speed_mps: lo,
+            max_speed_mps: hi,
+        }),
+        (Some(lo), Some(hi)) => {
+            cx.push(
+                speed_path,
+                ProblemKind::SpeedRangeReversed {
+                    v_min_mps: lo,
+                    v_max_mps: hi,
+                },
+            );
+            None
+        }
+        _ => None,
+    }
+}
+
+/// After the target step: every UAV has a rendezvous point, and every start inside the
+/// area lies outside every threat (inflated by the UAV's safety radius).
+pub(super) fn check_uavs_placed(
+    s: &Scenario,
+    cx: &mut Checker<'_>,
+    area: Option<ValidArea>,
+    drafts: &[UavDraft],
+    threats: &[Option<Threat>],
+) {
+    for (i, (u, draft)) in s.uavs.iter().zip(drafts).enumerate() {
+        if draft.assignment.is_none() {
+            cx.push(
+                format!("uavs[{i}].uav_id"),
+                ProblemKind::UavUnassigned {
+                    uav_id: u.uav_id.clone(),
+                },
+            );
+        }
+        if let Some(start) = draft.start
+            && area.is_none_or(|a| a.contains(start.position))
+        {
+            let margin = draft.safety_radius_m.unwrap_or(0.0);
+            check_outside_threats(
+                cx,
+                &format!("uavs[{i}].start.position_m"),
+                "start",
+                start.position,
+                margin,
+                threats,
+            );
+        }
+    }
+}
