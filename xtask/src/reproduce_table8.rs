@@ -45,7 +45,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         eta,
         setter.uav_id(),
         setter.length_m() / 1000.0,
-        setter.max_speed_mps()
+        setter.airframe().max_speed_mps()
     );
     println!(
         "| UAV | DPL km | v range m/s | r_max km | T_min s | T_max s | control | maneuver | dD km | sigma km | times | added km | final DPL km | speed m/s | arrival s | abs ETA error s | tries |"
@@ -57,7 +57,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             (
                 format!(
                     "{:.3}",
-                    (eta * leg.min_speed_mps() - leg.length_m()) / 1000.0
+                    (eta * leg.airframe().min_speed_mps() - leg.length_m()) / 1000.0
                 ),
                 format!("{:.2}", leg.maneuver_threshold_m() / 1000.0),
             )
@@ -73,9 +73,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "| {} | {:.3} | [{}, {}] | {:.3} | {:.2} | {:.2} | {} | {name} | {dd} | {sigma} | {times} | {:.3} | {:.3} | {:.2} | {:.6} | {:.2e} | {} |",
             u.uav_id,
             leg.length_m() / 1000.0,
-            leg.min_speed_mps(),
-            leg.max_speed_mps(),
-            leg.max_turn_radius_m() / 1000.0,
+            leg.airframe().min_speed_mps(),
+            leg.airframe().max_speed_mps(),
+            leg.airframe().r_max_m() / 1000.0,
             leg.min_time_s(),
             leg.max_time_s(),
             if path_control { "path" } else { "speed" },

@@ -14,6 +14,8 @@
 //! - [`DubinsChain`]: shortest legs through waypoints with headings from a [`HeadingRule`]
 //!   ([`PointAtNext`] is the paper's, [`Bisector`] an alternative) and a terminal heading.
 //! - [`batch`]: many pose pairs in parallel with rayon (bit-identical for any thread count).
+//! - [`Airframe`]: a UAV's speed range and turn rate, and the turn radius `v / omega` they
+//!   imply (`r_max = v_max / omega` is the radius the paper plans with).
 //!
 //! Geometry is standard (Shkel and Lumelsky 2001): headings in radians counter-clockwise
 //! from +x, `L` turns counter-clockwise, lengths in metres; the turn radius is `r = v /
@@ -49,6 +51,7 @@
 //! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
+mod airframe;
 pub mod batch;
 mod chain;
 mod error;
@@ -58,6 +61,7 @@ mod path;
 mod solve;
 mod word;
 
+pub use airframe::{Airframe, AirframeError};
 pub use chain::DubinsChain;
 pub use error::DubinsError;
 pub use heading::{Bisector, HeadingRule, PointAtNext};

@@ -31,34 +31,15 @@ pub enum RendezvousError {
         /// Absolute heading difference at the joint, radians.
         heading_jump_rad: f64,
     },
-    /// A leg's path is invalid (empty, non-finite or discontinuous); `source` says how.
-    #[error("UAV {uav_id}: invalid path: {source}")]
+    /// A leg's path is invalid (empty, non-finite or discontinuous); `source` says how (the
+    /// message leaves it to the source chain, so that it is printed once).
+    #[error("UAV {uav_id}: invalid path")]
     InvalidLegPath {
         /// The UAV.
         uav_id: String,
         /// The path error.
         #[source]
         source: Box<RendezvousError>,
-    },
-    /// A speed range is not `0 < v_min <= v_max < inf`.
-    #[error(
-        "UAV {uav_id}: speed range must satisfy 0 < v_min <= v_max, got [{min_speed_mps}, {max_speed_mps}] m/s"
-    )]
-    BadSpeedRange {
-        /// The UAV.
-        uav_id: String,
-        /// Minimum speed given, m/s.
-        min_speed_mps: f64,
-        /// Maximum speed given, m/s.
-        max_speed_mps: f64,
-    },
-    /// A turn rate is not positive and finite.
-    #[error("UAV {uav_id}: turn rate must be positive and finite, got {turn_rate_radps} rad/s")]
-    BadTurnRate {
-        /// The UAV.
-        uav_id: String,
-        /// Turn rate given, rad/s.
-        turn_rate_radps: f64,
     },
     /// An arc of the leg's path is tighter than the UAV can fly at its maximum speed.
     #[error(
@@ -77,15 +58,21 @@ pub enum RendezvousError {
     /// `coordinate` was given no legs.
     #[error("no legs to coordinate")]
     NoLegs,
-    /// Sequential mode: the number of offsets differs from the number of legs.
-    #[error("sequential arrival needs one offset per leg: {legs} legs, {offsets} offsets")]
-    OffsetCountMismatch {
-        /// Number of legs.
-        legs: usize,
-        /// Number of offsets.
-        offsets: usize,
+    /// An arrival offset is negative or not finite.
+    #[error("UAV {uav_id}: arrival offset must be finite and >= 0, got {offset_s} s")]
+    BadOffset {
+        /// The UAV the offset is for.
+        uav_id: String,
+        /// The offset given, seconds.
+        offset_s: f64,
     },
-    /// A requested time (reference, offset or arrival) is NaN or infinite.
+    /// An arrival offset names a UAV that has no leg.
+    #[error("arrival offset for UAV {uav_id}, which has no leg")]
+    UnknownOffsetUav {
+        /// The id given.
+        uav_id: String,
+    },
+    /// A requested time (reference or arrival) is NaN or infinite.
     #[error("{what} must be finite, got {value_s} s")]
     NonFiniteTime {
         /// Which time.

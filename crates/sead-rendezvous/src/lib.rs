@@ -1,11 +1,12 @@
 //! # sead-rendezvous
 //!
 //! Cooperative arrival of several UAVs (paper Sec. 5, Algorithm 3 CRSG): each UAV has a
-//! [`Leg`] (its path, typically a Dubins chain at `r_max = v_max / omega`, its speed range and
-//! turn rate); [`coordinate`] computes the ETA (Eq. 19, or per-UAV offsets for sequential
-//! arrival) and gives every UAV a [`Maneuver`]: speed control (Eq. 20), or path control with
-//! the extra distance `dD = ETA * v_min - D`, threshold `sigma = 4 pi r_max / 5`, and either
-//! `k_c` circling loops (Eqs. 21, 24, 25) or one Nelder-Mead detour (Eqs. 23, 26-33).
+//! [`Leg`] (its path, typically a Dubins chain at `r_max = v_max / omega`, and its
+//! [`Airframe`](sead_dubins::Airframe): speed range and turn rate); [`coordinate`] computes
+//! the ETA (Eq. 19, or per-UAV offsets by UAV id, [`ArrivalMode::Offsets`]: the scenario
+//! file's `arrival`) and gives every UAV a [`Maneuver`]: speed control (Eq. 20), or path
+//! control with the extra distance `dD = ETA * v_min - D`, threshold `sigma = 4 pi r_max / 5`,
+//! and either `k_c` circling loops (Eqs. 21, 24, 25) or one Nelder-Mead detour (Eqs. 23, 26-33).
 //! The result is a [`Schedule`]: per UAV the maneuver, the final path as primitives, the
 //! (constant) speed, the arrival time and the absolute ETA error.
 //!

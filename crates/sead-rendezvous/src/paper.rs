@@ -6,6 +6,7 @@
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
+use sead_dubins::Airframe;
 use sead_geom::{Arc, Point2, Pose2, Primitive, Segment};
 
 use crate::{Leg, RendezvousError};
@@ -24,12 +25,8 @@ pub const SEC54_DETOUR_M: f64 = 800.0;
 pub struct Table8Uav {
     /// Name, `U1` .. `U8`.
     pub uav_id: &'static str,
-    /// v_min, m/s.
-    pub min_speed_mps: f64,
-    /// v_max, m/s.
-    pub max_speed_mps: f64,
-    /// omega, rad/s.
-    pub turn_rate_radps: f64,
+    /// Speed range and turn rate.
+    pub airframe: Airframe,
     /// The DPL of Table 8, metres.
     pub dpl_m: f64,
 }
@@ -46,12 +43,16 @@ pub const TABLE8: [Table8Uav; 8] = [
     row("U8", 55.0, 80.0, 0.1, 18_855.0),
 ];
 
+/// One row of [`TABLE8`], its airframe checked when the constant is compiled (a bad row is
+/// a compile error, never a run-time panic).
 const fn row(uav_id: &'static str, vmin: f64, vmax: f64, omega: f64, dpl_m: f64) -> Table8Uav {
+    let airframe = match Airframe::new(vmin, vmax, omega) {
+        Ok(a) => a,
+        Err(_) => panic!("a Table 8 row has an invalid airframe"),
+    };
     Table8Uav {
         uav_id,
-        min_speed_mps: vmin,
-        max_speed_mps: vmax,
-        turn_rate_radps: omega,
+        airframe,
         dpl_m,
     }
 }
@@ -96,15 +97,8 @@ pub fn table8_legs() -> Result<Vec<Leg>, RendezvousError> {
         .iter()
         .enumerate()
         .map(|(i, u)| {
-            let r_max = u.max_speed_mps / u.turn_rate_radps;
-            let prims = synthetic_path(u.dpl_m, r_max, 3000.0 * i as f64)?;
-            Leg::new(
-                u.uav_id,
-                prims,
-                u.min_speed_mps,
-                u.max_speed_mps,
-                u.turn_rate_radps,
-            )
+            let prims = synthetic_path(u.dpl_m, u.airframe.r_max_m(), 3000.0 * i as f64)?;
+            Leg::new(u.uav_id, prims, u.airframe)
         })
         .collect()
 }

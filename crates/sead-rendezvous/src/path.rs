@@ -175,7 +175,7 @@ impl FlightPath {
     }
 
     /// Smallest arc radius of the path, metres (`f64::INFINITY` without arcs).
-    pub fn min_turn_radius_m(&self) -> f64 {
+    pub fn min_arc_radius_m(&self) -> f64 {
         self.primitives
             .iter()
             .filter_map(|p| match p {

@@ -3,8 +3,11 @@
 
 use core::f64::consts::TAU;
 
-use rand::{Rng, SeedableRng};
+use std::collections::BTreeMap;
+
+use rand::Rng;
 use sead_geom::{Pose2, Primitive, ThreatField};
+use sead_swarm::rng_from_seed;
 use serde::{Deserialize, Serialize};
 
 use crate::maneuver::{DetourParams, Lengthened, PathChange, insert_detour, insert_loops};
@@ -71,20 +74,62 @@ impl Maneuver {
     }
 }
 
-/// When the UAVs must arrive.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// When the UAVs must reach their rendezvous points (paper Sec. 5).
+///
+/// This is also the `arrival` field of sead-sim's scenario files (hence the serde names,
+/// and UAV ids rather than leg indices as keys). The common time is the earliest feasible
+/// one unless [`RendezvousParams::reference_s`] gives it: see [`target_times_s`].
+//
+// The variants' and fields' doc comments are the scenario format's JSON-schema descriptions
+// (`sead schema`), as is the description below: change them together with docs/scenario.md.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+#[cfg_attr(
+    feature = "schemars",
+    schemars(description = "When the UAVs must reach their rendezvous points (paper Sec. 5).")
+)]
+#[serde(deny_unknown_fields)]
 pub enum ArrivalMode {
-    /// All at the same time, the ETA of Eq. (19): the largest minimum flight time.
+    /// All UAVs arrive at the same time, the ETA (the paper, Eq. (19)).
+    #[default]
     Simultaneous,
-    /// UAV `i` at `reference + offsets_s[i]`. With `reference_s: None` the reference is the
-    /// earliest feasible one, `max_i (T_min,i - offset_i)` (Eq. 19 generalised); with a
-    /// given reference a UAV may be too slow ([`RendezvousError::TooSlow`]).
-    Sequential {
-        /// Per-UAV offsets from the reference, seconds, in leg order.
-        offsets_s: Vec<f64>,
-        /// The common reference time, seconds, or `None` for the earliest feasible.
-        reference_s: Option<f64>,
+    /// UAV `uav_id` arrives `offsets_s[uav_id]` seconds after the common time (missing
+    /// UAVs: 0 s). Offsets are finite and >= 0.
+    Offsets {
+        /// Arrival offset per UAV id, seconds.
+        offsets_s: BTreeMap<String, f64>,
     },
+}
+
+impl ArrivalMode {
+    /// The arrival offset of each leg after the common time, seconds, in leg order (0 for
+    /// simultaneous arrival and for UAVs the offsets do not name).
+    ///
+    /// # Errors
+    /// [`RendezvousError::BadOffset`] for an offset that is negative or not finite, and
+    /// [`RendezvousError::UnknownOffsetUav`] for an offset naming no leg's UAV.
+    pub fn offsets_s(&self, legs: &[Leg]) -> Result<Vec<f64>, RendezvousError> {
+        let ArrivalMode::Offsets { offsets_s } = self else {
+            return Ok(vec![0.0; legs.len()]);
+        };
+        for (uav_id, &offset_s) in offsets_s {
+            if !(offset_s.is_finite() && offset_s >= 0.0) {
+                return Err(RendezvousError::BadOffset {
+                    uav_id: uav_id.clone(),
+                    offset_s,
+                });
+            }
+            if !legs.iter().any(|l| l.uav_id() == uav_id) {
+                return Err(RendezvousError::UnknownOffsetUav {
+                    uav_id: uav_id.clone(),
+                });
+            }
+        }
+        Ok(legs
+            .iter()
+            .map(|l| offsets_s.get(l.uav_id()).copied().unwrap_or(0.0))
+            .collect())
+    }
 }
 
 /// Settings of [`coordinate_with`].
@@ -94,6 +139,11 @@ pub struct RendezvousParams {
     pub loop_tries: u32,
     /// The detour search.
     pub detour: DetourParams,
+    /// The common arrival time, seconds, or `None` (the default) for the earliest feasible
+    /// one (see [`target_times_s`]). With a given time a UAV may be too slow
+    /// ([`RendezvousError::TooSlow`]).
+    #[serde(default)]
+    pub reference_s: Option<f64>,
 }
 
 impl Default for RendezvousParams {
@@ -101,6 +151,7 @@ impl Default for RendezvousParams {
         Self {
             loop_tries: 256,
             detour: DetourParams::default(),
+            reference_s: None,
         }
     }
 }
@@ -183,45 +234,42 @@ pub fn eta_s(legs: &[Leg]) -> Option<f64> {
     legs.iter().map(Leg::min_time_s).reduce(f64::max)
 }
 
-/// The target arrival time of each leg, seconds, and the reference time.
+/// The target arrival time of each leg, seconds, and the common (reference) time.
+///
+/// UAV `i` must arrive at `reference + offset_i` ([`ArrivalMode::offsets_s`]). With
+/// `reference_s: None` the reference is the earliest feasible one: the ETA of Eq. (19),
+/// `max_i T_min,i`, for simultaneous arrival, and `max_i (T_min,i - offset_i)` (Eq. 19
+/// generalised) with offsets.
 ///
 /// # Errors
-/// [`RendezvousError::NoLegs`], [`RendezvousError::OffsetCountMismatch`],
-/// [`RendezvousError::NonFiniteTime`].
+/// [`RendezvousError::NoLegs`], the offset errors of [`ArrivalMode::offsets_s`], and
+/// [`RendezvousError::NonFiniteTime`] for a reference that is not finite.
 pub fn target_times_s(
     legs: &[Leg],
     mode: &ArrivalMode,
+    reference_s: Option<f64>,
 ) -> Result<(f64, Vec<f64>), RendezvousError> {
     let eta = eta_s(legs).ok_or(RendezvousError::NoLegs)?;
+    if let Some(r) = reference_s
+        && !r.is_finite()
+    {
+        return Err(RendezvousError::NonFiniteTime {
+            what: "reference time",
+            value_s: r,
+        });
+    }
     match mode {
-        ArrivalMode::Simultaneous => Ok((eta, vec![eta; legs.len()])),
-        ArrivalMode::Sequential {
-            offsets_s,
-            reference_s,
-        } => {
-            if offsets_s.len() != legs.len() {
-                return Err(RendezvousError::OffsetCountMismatch {
-                    legs: legs.len(),
-                    offsets: offsets_s.len(),
-                });
-            }
-            if let Some(&bad) = offsets_s.iter().find(|o| !o.is_finite()) {
-                return Err(RendezvousError::NonFiniteTime {
-                    what: "arrival offset",
-                    value_s: bad,
-                });
-            }
+        ArrivalMode::Simultaneous => {
+            let reference = reference_s.unwrap_or(eta);
+            Ok((reference, vec![reference; legs.len()]))
+        }
+        ArrivalMode::Offsets { .. } => {
+            let offsets_s = mode.offsets_s(legs)?;
             let reference = match reference_s {
-                Some(r) if !r.is_finite() => {
-                    return Err(RendezvousError::NonFiniteTime {
-                        what: "reference time",
-                        value_s: *r,
-                    });
-                }
-                Some(r) => *r,
+                Some(r) => r,
                 None => legs
                     .iter()
-                    .zip(offsets_s)
+                    .zip(&offsets_s)
                     .map(|(l, o)| l.min_time_s() - o)
                     .fold(f64::NEG_INFINITY, f64::max),
             };
@@ -270,7 +318,8 @@ fn entry(
     let len = lengthened.path.length_m();
     // Eq. (20) / (24): the speed that makes the arrival exact, kept inside the range
     // (it lies inside up to rounding by construction).
-    let speed_mps = (len / target_s).clamp(leg.min_speed_mps(), leg.max_speed_mps());
+    let airframe = leg.airframe();
+    let speed_mps = (len / target_s).clamp(airframe.min_speed_mps(), airframe.max_speed_mps());
     let arrival_s = len / speed_mps;
     UavSchedule {
         uav_id: leg.uav_id().to_owned(),
@@ -331,7 +380,7 @@ pub fn arrive_at<R: Rng + ?Sized>(
             min_time_s: t_min,
             required_s: arrival_s,
             length_m: d,
-            max_speed_mps: leg.max_speed_mps(),
+            max_speed_mps: leg.airframe().max_speed_mps(),
         });
     }
     if arrival_s <= t_max * (1.0 + TIME_REL_TOL) {
@@ -343,8 +392,8 @@ pub fn arrive_at<R: Rng + ?Sized>(
         ));
     }
     let uav = leg.uav_id();
-    let extra_m = arrival_s * leg.min_speed_mps() - d;
-    let r_max = leg.max_turn_radius_m();
+    let extra_m = arrival_s * leg.airframe().min_speed_mps() - d;
+    let r_max = leg.airframe().r_max_m();
     let detour = |rng: &mut R| -> Result<UavSchedule, RendezvousError> {
         let l = insert_detour(leg.path(), extra_m, r_max, field, &params.detour, rng)
             .map_err(|e| name_uav(e, uav))?;
@@ -390,7 +439,7 @@ pub fn arrive_at<R: Rng + ?Sized>(
     // flyability condition and it is increasing in r.
     let loops_fit = |loops: u32| {
         (d + TAU * r_max * f64::from(loops)) / arrival_s
-            <= leg.max_speed_mps() * (1.0 + TIME_REL_TOL)
+            <= leg.airframe().max_speed_mps() * (1.0 + TIME_REL_TOL)
     };
     if extra_m < leg.maneuver_threshold_m() {
         // Eq. (23): one detour; one loop as a fallback when no detour exists (a path short
@@ -453,11 +502,13 @@ pub fn coordinate<R: Rng + ?Sized>(
 }
 
 /// The cooperative rendezvous strategy (paper Algorithm 3, CRSG): target times from `mode`
-/// (Eq. 19 for simultaneous arrival), then [`arrive_at`] for every UAV.
+/// and `params.reference_s` ([`target_times_s`]; Eq. 19 for simultaneous arrival), then
+/// [`arrive_at`] for every UAV.
 ///
 /// Randomness: one 64-bit seed per UAV is drawn from `rng` first, in leg order, and each
-/// UAV's search uses its own `Pcg64` stream from it, so a UAV's result does not depend on
-/// how many tries another UAV needed.
+/// UAV's search uses its own stream [`rng_from_seed`]`(seed)`, so a UAV's result does not
+/// depend on how many tries another UAV needed. (Not `derive_rng(seed, i)`: that would be
+/// a different stream, and change every published schedule.)
 ///
 /// # Errors
 /// [`RendezvousError::NoLegs`], the mode errors of [`target_times_s`], and the first UAV's
@@ -470,14 +521,14 @@ pub fn coordinate_with<R: Rng + ?Sized>(
     rng: &mut R,
 ) -> Result<Schedule, RendezvousError> {
     params.check()?;
-    let (reference_s, targets) = target_times_s(legs, mode)?;
+    let (reference_s, targets) = target_times_s(legs, mode, params.reference_s)?;
     let seeds: Vec<u64> = legs.iter().map(|_| rng.random::<u64>()).collect();
     let uavs = legs
         .iter()
         .zip(&targets)
         .zip(seeds)
         .map(|((leg, &t), seed)| {
-            let mut uav_rng = rand_pcg::Pcg64::seed_from_u64(seed);
+            let mut uav_rng = rng_from_seed(seed);
             arrive_at(leg, t, field, params, &mut uav_rng)
         })
         .collect::<Result<Vec<_>, _>>()?;

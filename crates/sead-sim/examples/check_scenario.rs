@@ -1,4 +1,4 @@
-//! Parse and validate a scenario, then print its summary and threat-free plan.
+//! Parse and validate a scenario, then print its summary and threat-free bounds.
 //!
 //! ```sh
 //! cargo run -p sead-sim --example check_scenario                 # the embedded paper scenario
@@ -8,7 +8,7 @@
 use std::process::ExitCode;
 
 use sead_sim::ScenarioError;
-use sead_sim::plan::plan;
+use sead_sim::bounds::dubins_bounds;
 use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON};
 
 fn main() -> ExitCode {
@@ -17,7 +17,7 @@ fn main() -> ExitCode {
         None => scenario::parse_str(PAPER_SEAD_RON, PAPER_SEAD_NAME),
     };
     match parsed.and_then(|s| s.validate().map_err(ScenarioError::from)) {
-        Ok(valid) => match plan(&valid) {
+        Ok(valid) => match dubins_bounds(&valid) {
             Ok(p) => {
                 print!("{p}");
                 ExitCode::SUCCESS

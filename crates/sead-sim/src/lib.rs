@@ -10,7 +10,7 @@
 //! - [`pipeline`]: the whole mission for a checked scenario (what `sead plan` runs): every
 //!   UAV's waypoints planned in parallel, Dubins smoothing at `r_max`, the cooperative
 //!   rendezvous, then an independent verification and a time-stepped flight simulation.
-//! - [`plan`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
+//! - [`bounds`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -30,9 +30,9 @@
 //! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
+pub mod bounds;
 pub mod error;
 pub mod pipeline;
-pub mod plan;
 pub mod scenario;
 pub mod summary;
 

@@ -57,8 +57,8 @@ mod sead_sim_cli {
 
     use miette::{LabeledSpan, NamedSource, Report};
     use sead_ppg::PathObjective;
+    use sead_sim::bounds::dubins_bounds;
     use sead_sim::pipeline::{PipelineOptions, plan_mission};
-    use sead_sim::plan::plan;
     use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, ValidScenario};
     use sead_sim::summary::Summary;
     use sead_sim::{Problem, ScenarioError};
@@ -116,7 +116,7 @@ mod sead_sim_cli {
             }
             Command::Bounds { file } => {
                 let valid = load_or_default(file.as_deref())?;
-                match plan(&valid) {
+                match dubins_bounds(&valid) {
                     Ok(p) => {
                         print!("{p}");
                         Ok(())

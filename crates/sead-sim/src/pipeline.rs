@@ -30,10 +30,10 @@ use sead_ppg::{
     RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt, SwarmPlannerConfig, WaypointCount,
     ibats_ppg, ipso_ppg, path,
 };
-use sead_rendezvous::{ArrivalMode, Leg, RendezvousError, Schedule, coordinate};
+use sead_rendezvous::{Leg, RendezvousError, Schedule, coordinate};
 use sead_swarm::derive_rng;
 
-use crate::scenario::{self, PlannerMethod, ValidScenario, ValidUav};
+use crate::scenario::{PlannerMethod, ValidScenario, ValidUav};
 
 /// Positions closer than this are the same point (metres); headings within
 /// [`HEADING_TOLERANCE_RAD`] are the same heading.
@@ -267,15 +267,7 @@ pub fn plan_mission(
         .uavs()
         .iter()
         .zip(&paths)
-        .map(|(uav, p)| {
-            Leg::from_chain(
-                uav.uav_id.clone(),
-                &p.chain,
-                uav.speed_min_mps,
-                uav.speed_max_mps,
-                uav.turn_rate_radps,
-            )
-        })
+        .map(|(uav, p)| Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe))
         .collect::<Result<Vec<_>, _>>()?;
 
     // Maneuvers are checked against the field inflated by the largest safety radius: one
@@ -292,10 +284,9 @@ pub fn plan_mission(
                 name: "safety_radius_m",
                 reason: e.to_string(),
             })?;
-    let mode = arrival_mode(scenario);
     // The rendezvous stream is the one after every UAV's planning stream.
     let mut rng = derive_rng(seed, scenario.uavs().len() as u64);
-    let schedule = coordinate(&legs, &mode, &rendezvous_field, &mut rng)?;
+    let schedule = coordinate(&legs, scenario.arrival(), &rendezvous_field, &mut rng)?;
 
     let checks = scenario
         .uavs()
@@ -324,16 +315,6 @@ fn uav_field(scenario: &ValidScenario, uav: &ValidUav) -> ThreatField {
         .map(<[Threat]>::to_vec)
         .unwrap_or_else(|| scenario.threats().to_vec());
     ThreatField::new(threats)
-}
-
-fn arrival_mode(scenario: &ValidScenario) -> ArrivalMode {
-    match scenario.arrival() {
-        scenario::ArrivalMode::Simultaneous => ArrivalMode::Simultaneous,
-        scenario::ArrivalMode::Offsets { .. } => ArrivalMode::Sequential {
-            offsets_s: scenario.uavs().iter().map(|u| u.arrival_offset_s).collect(),
-            reference_s: None,
-        },
-    }
 }
 
 fn planner_for(
@@ -477,8 +458,8 @@ fn verify(
         end_error_m,
         end_heading_error_rad,
         exposure_m,
-        speed_in_range: (uav.speed_min_mps..=uav.speed_max_mps).contains(&speed_mps),
-        turn_radius_slack_m: min_radius_m - speed_mps / uav.turn_rate_radps,
+        speed_in_range: uav.airframe.allows_speed(speed_mps),
+        turn_radius_slack_m: min_radius_m - uav.airframe.radius_at(speed_mps),
         arrival_error_s: (length_m / speed_mps - target_arrival_s).abs(),
     }
 }

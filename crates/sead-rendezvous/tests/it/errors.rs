@@ -1,14 +1,27 @@
 //! Infeasible requests are typed errors naming the UAV and the numbers.
 
+use std::collections::BTreeMap;
+
+use sead_dubins::Airframe;
 use sead_geom::{ThreatField, ThreatSpec};
 use sead_rendezvous::{
-    ArrivalMode, Leg, RendezvousError, RendezvousParams, arrive_at, coordinate, paper,
-    rng_from_seed, target_times_s,
+    ArrivalMode, Leg, RendezvousError, RendezvousParams, arrive_at, coordinate, coordinate_with,
+    paper, rng_from_seed, target_times_s,
 };
 
 fn leg(id: &str, length_m: f64, vmin: f64, vmax: f64, omega: f64) -> Leg {
-    let prims = paper::synthetic_path(length_m, vmax / omega, 0.0).unwrap();
-    Leg::new(id, prims, vmin, vmax, omega).unwrap()
+    let airframe = Airframe::new(vmin, vmax, omega).unwrap();
+    let prims = paper::synthetic_path(length_m, airframe.r_max_m(), 0.0).unwrap();
+    Leg::new(id, prims, airframe).unwrap()
+}
+
+fn offsets(pairs: &[(&str, f64)]) -> ArrivalMode {
+    ArrivalMode::Offsets {
+        offsets_s: pairs
+            .iter()
+            .map(|&(id, o)| (id.to_owned(), o))
+            .collect::<BTreeMap<_, _>>(),
+    }
 }
 
 fn empty() -> ThreatField {
@@ -21,12 +34,13 @@ fn sequential_with_fixed_reference_reports_the_too_slow_uav() {
         leg("A", 10_000.0, 50.0, 80.0, 0.1),
         leg("B", 20_000.0, 50.0, 80.0, 0.1),
     ];
-    let mode = ArrivalMode::Sequential {
-        offsets_s: vec![0.0, 30.0],
+    let mode = offsets(&[("B", 30.0)]);
+    let params = RendezvousParams {
         reference_s: Some(200.0),
+        ..RendezvousParams::default()
     };
-    let err = coordinate(&legs, &mode, &empty(), &mut rng_from_seed(1)).unwrap_err();
-    match err {
+    let err = coordinate_with(&legs, &mode, &empty(), &params, &mut rng_from_seed(1)).unwrap_err();
+    match &err {
         RendezvousError::TooSlow {
             uav_id,
             min_time_s,
@@ -34,17 +48,26 @@ fn sequential_with_fixed_reference_reports_the_too_slow_uav() {
             ..
         } => {
             assert_eq!(uav_id, "B");
-            assert!((min_time_s - 250.0).abs() < 1e-9);
-            assert!((required_s - 230.0).abs() < 1e-9);
+            assert!((*min_time_s - 250.0).abs() < 1e-9);
+            assert!((*required_s - 230.0).abs() < 1e-9);
         }
         other => panic!("unexpected {other:?}"),
     }
-    assert!(err_message_names_uav(&legs, &mode, "B"));
+    assert!(err.to_string().contains("UAV B"), "{err}");
 }
 
-fn err_message_names_uav(legs: &[Leg], mode: &ArrivalMode, uav: &str) -> bool {
-    let e = coordinate(legs, mode, &empty(), &mut rng_from_seed(1)).unwrap_err();
-    e.to_string().contains(&format!("UAV {uav}"))
+#[test]
+fn a_fixed_reference_also_applies_to_simultaneous_arrival() {
+    let legs = [
+        leg("A", 10_000.0, 50.0, 80.0, 0.1),
+        leg("B", 20_000.0, 50.0, 80.0, 0.1),
+    ];
+    let (reference, targets) =
+        target_times_s(&legs, &ArrivalMode::Simultaneous, Some(300.0)).unwrap();
+    assert_eq!(reference, 300.0);
+    assert_eq!(targets, vec![300.0, 300.0]);
+    let (eta, _) = target_times_s(&legs, &ArrivalMode::Simultaneous, None).unwrap();
+    assert_eq!(eta, 250.0); // B: 20 km at 80 m/s
 }
 
 #[test]
@@ -53,11 +76,8 @@ fn sequential_free_reference_is_earliest_feasible() {
         leg("A", 10_000.0, 50.0, 80.0, 0.1),
         leg("B", 20_000.0, 60.0, 80.0, 0.1),
     ];
-    let mode = ArrivalMode::Sequential {
-        offsets_s: vec![0.0, 30.0],
-        reference_s: None,
-    };
-    let (reference, targets) = target_times_s(&legs, &mode).unwrap();
+    let mode = offsets(&[("A", 0.0), ("B", 30.0)]);
+    let (reference, targets) = target_times_s(&legs, &mode, None).unwrap();
     assert!((reference - 220.0).abs() < 1e-9); // B: 250 s - 30 s
     assert_eq!(targets, vec![reference, reference + 30.0]);
     let s = coordinate(&legs, &mode, &empty(), &mut rng_from_seed(1)).unwrap();
@@ -69,16 +89,10 @@ fn sequential_free_reference_is_earliest_feasible() {
 #[test]
 fn mode_errors_are_typed() {
     let legs = [leg("A", 10_000.0, 50.0, 80.0, 0.1)];
-    let mode = ArrivalMode::Sequential {
-        offsets_s: vec![0.0, 1.0],
-        reference_s: None,
-    };
+    let mode = offsets(&[("A", 0.0), ("Z", 1.0)]);
     assert_eq!(
-        target_times_s(&legs, &mode).unwrap_err(),
-        RendezvousError::OffsetCountMismatch {
-            legs: 1,
-            offsets: 2
-        }
+        target_times_s(&legs, &mode, None).unwrap_err(),
+        RendezvousError::UnknownOffsetUav { uav_id: "Z".into() }
     );
     assert_eq!(
         coordinate(
@@ -90,12 +104,14 @@ fn mode_errors_are_typed() {
         .unwrap_err(),
         RendezvousError::NoLegs
     );
-    let bad = ArrivalMode::Sequential {
-        offsets_s: vec![f64::NAN],
-        reference_s: None,
-    };
+    for bad in [f64::NAN, f64::INFINITY, -1.0] {
+        assert!(matches!(
+            target_times_s(&legs, &offsets(&[("A", bad)]), None),
+            Err(RendezvousError::BadOffset { ref uav_id, .. }) if uav_id == "A"
+        ));
+    }
     assert!(matches!(
-        target_times_s(&legs, &bad),
+        target_times_s(&legs, &ArrivalMode::Simultaneous, Some(f64::NAN)),
         Err(RendezvousError::NonFiniteTime { .. })
     ));
 }

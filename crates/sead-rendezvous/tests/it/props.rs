@@ -3,18 +3,19 @@
 use core::f64::consts::TAU;
 
 use proptest::prelude::*;
+use sead_dubins::Airframe;
 use sead_geom::{Pose2, Primitive, ThreatField, ThreatSpec};
 use sead_rendezvous::{
     ArrivalMode, DetourParams, Leg, Maneuver, RendezvousParams, Schedule, arrive_at, coordinate,
     fixed_length_dubins, paper, rng_from_seed,
 };
 
-/// (length, v_min, v_max, omega) of a random UAV.
+/// (length, airframe) of a random UAV.
 ///
 /// Paths are at least 6 r_max long: on a path short compared with its turn radius a Dubins
 /// detour of a given length may not exist (the length added by B1 -> B -> B2 jumps from
 /// tens of metres to about 2 pi r), and `NoDetour` is then the right answer.
-fn uav() -> impl Strategy<Value = (f64, f64, f64, f64)> {
+fn uav() -> impl Strategy<Value = (f64, Airframe)> {
     (
         3_000.0..30_000.0f64,
         30.0..60.0f64,
@@ -22,16 +23,17 @@ fn uav() -> impl Strategy<Value = (f64, f64, f64, f64)> {
         0.05..0.2f64,
     )
         .prop_map(|(len, vmin, dv, omega)| {
-            (len.max(6.0 * (vmin + dv) / omega), vmin, vmin + dv, omega)
+            let airframe = Airframe::new(vmin, vmin + dv, omega).unwrap();
+            (len.max(6.0 * airframe.r_max_m()), airframe)
         })
 }
 
-fn legs_of(uavs: &[(f64, f64, f64, f64)]) -> Vec<Leg> {
+fn legs_of(uavs: &[(f64, Airframe)]) -> Vec<Leg> {
     uavs.iter()
         .enumerate()
-        .map(|(i, &(len, vmin, vmax, omega))| {
-            let prims = paper::synthetic_path(len, vmax / omega, 8_000.0 * i as f64).unwrap();
-            Leg::new(format!("U{}", i + 1), prims, vmin, vmax, omega).unwrap()
+        .map(|(i, &(len, airframe))| {
+            let prims = paper::synthetic_path(len, airframe.r_max_m(), 8_000.0 * i as f64).unwrap();
+            Leg::new(format!("U{}", i + 1), prims, airframe).unwrap()
         })
         .collect()
 }
@@ -50,20 +52,16 @@ fn check_schedule(legs: &[Leg], s: &Schedule, field: &ThreatField) -> Result<(),
         );
         prop_assert!((u.path.length_m() / v - u.target_arrival_s).abs() < 1e-6);
         // Speed inside the range.
-        prop_assert!(
-            v >= leg.min_speed_mps() && v <= leg.max_speed_mps(),
-            "{} {v}",
-            u.uav_id
-        );
+        prop_assert!(leg.airframe().allows_speed(v), "{} {v}", u.uav_id);
         // Turn radius never below v / omega at the speed flown.
-        let need = v / leg.turn_rate_radps();
+        let need = leg.airframe().radius_at(v);
         prop_assert!(
-            u.path.min_turn_radius_m() >= need * (1.0 - 1e-9),
+            u.path.min_arc_radius_m() >= need * (1.0 - 1e-9),
             "{} {} < {need}",
             u.uav_id,
-            u.path.min_turn_radius_m()
+            u.path.min_arc_radius_m()
         );
-        let extra = u.target_arrival_s * leg.min_speed_mps() - leg.length_m();
+        let extra = u.target_arrival_s * leg.airframe().min_speed_mps() - leg.length_m();
         match u.maneuver {
             Maneuver::SpeedControl { .. } => {
                 prop_assert!((u.added_length_m()).abs() < 1e-9);
@@ -110,7 +108,7 @@ proptest! {
         seed in any::<u64>(),
     ) {
         // A long, fast pacer UAV first sets a late ETA, so the others need loops or detours.
-        let mut all = vec![(pacer_m, 60.0, 80.0, 0.1)];
+        let mut all = vec![(pacer_m, Airframe::new(60.0, 80.0, 0.1).unwrap())];
         all.extend(uavs);
         let legs = legs_of(&all);
         let field = ThreatField::new(vec![]);
@@ -176,7 +174,7 @@ proptest! {
         prop_assert!(p.path.start_pose().position.distance(start.position) < 1e-6);
         prop_assert!(p.path.end_pose().position.distance(goal.position) < 1e-6);
         prop_assert!(sead_geom::angle::angle_diff(p.path.end_pose().heading_rad, h1).abs() < 1e-6);
-        prop_assert!(p.path.min_turn_radius_m() >= radius * (1.0 - 1e-9));
+        prop_assert!(p.path.min_arc_radius_m() >= radius * (1.0 - 1e-9));
     }
 }
 
@@ -184,9 +182,12 @@ proptest! {
 fn sequential_offsets_are_met_exactly() {
     let legs = paper::table8_legs().unwrap();
     let offsets: Vec<f64> = (0..legs.len()).map(|i| 5.0 * i as f64).collect();
-    let mode = ArrivalMode::Sequential {
-        offsets_s: offsets.clone(),
-        reference_s: None,
+    let mode = ArrivalMode::Offsets {
+        offsets_s: legs
+            .iter()
+            .zip(&offsets)
+            .map(|(l, &o)| (l.uav_id().to_owned(), o))
+            .collect(),
     };
     let field = ThreatField::new(vec![]);
     let s = coordinate(&legs, &mode, &field, &mut rng_from_seed(11)).unwrap();

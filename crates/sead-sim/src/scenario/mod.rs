@@ -14,7 +14,6 @@
 mod spans;
 mod validate;
 
-use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -22,6 +21,9 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 pub use sead_geom::ThreatSpec;
+/// When the UAVs must arrive: the file's `arrival` field, read straight into the
+/// rendezvous crate's type (`Simultaneous`, or `Offsets(offsets_s: {"U2": 30.0})`).
+pub use sead_rendezvous::ArrivalMode;
 pub use spans::{Location, SpanIndex};
 pub use validate::{ValidArea, ValidScenario, ValidTarget, ValidUav};
 
@@ -279,21 +281,6 @@ impl Default for RrtSettings {
             goal_tolerance_m: 200.0,
         }
     }
-}
-
-/// When the UAVs must reach their rendezvous points (paper Sec. 5).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub enum ArrivalMode {
-    /// All UAVs arrive at the same time, the ETA (the paper, Eq. (19)).
-    #[default]
-    Simultaneous,
-    /// UAV `uav_id` arrives `offsets_s[uav_id]` seconds after the common time (missing
-    /// UAVs: 0 s). Offsets are finite and >= 0.
-    Offsets {
-        /// Arrival offset per UAV id, seconds.
-        offsets_s: BTreeMap<String, f64>,
-    },
 }
 
 /// The RON options every scenario is read with: `implicit_some` (write `origin: (..)`,

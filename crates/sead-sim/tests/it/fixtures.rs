@@ -77,9 +77,9 @@ fn uav_attributes_are_the_agreed_table() {
     let s = sead();
     for (uav_id, v_min, v_max, omega, r_max, _) in UAV_TABLE {
         let u = s.uav(uav_id).unwrap();
-        assert_eq!(u.speed_min_mps, v_min, "{uav_id}");
-        assert_eq!(u.speed_max_mps, v_max, "{uav_id}");
-        assert_eq!(u.turn_rate_radps, omega, "{uav_id}");
+        assert_eq!(u.airframe.min_speed_mps(), v_min, "{uav_id}");
+        assert_eq!(u.airframe.max_speed_mps(), v_max, "{uav_id}");
+        assert_eq!(u.airframe.turn_rate_radps(), omega, "{uav_id}");
         assert!(
             (u.r_max_m() - r_max).abs() < 1e-9,
             "{uav_id}: {}",
@@ -97,14 +97,14 @@ fn table8_dpls_with_these_speeds_give_the_papers_control_ways() {
         .iter()
         .map(|&(id, ..)| {
             let dpl = UAV_TABLE.iter().find(|r| r.0 == id).unwrap().5 * 1000.0;
-            s.uav(id).unwrap().min_flight_time_s(dpl)
+            s.uav(id).unwrap().airframe.min_time_s(dpl)
         })
         .collect();
     let eta = t_min.iter().copied().fold(0.0, f64::max);
     assert!((eta - 279.10).abs() < 0.005, "{eta}");
     for &(id, .., dpl_km) in &UAV_TABLE {
         let u = s.uav(id).unwrap();
-        let t_max = u.max_flight_time_s(dpl_km * 1000.0);
+        let t_max = u.airframe.max_time_s(dpl_km * 1000.0);
         let speed_control = t_max >= eta;
         assert_eq!(
             speed_control,

@@ -55,7 +55,7 @@ fn degrees_become_radians_and_radians_stay() {
     assert!((u.goal.heading_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
     // r = v / omega (paper Eq. (2)).
     assert_eq!(u.r_max_m(), 150.0);
-    assert_eq!(u.r_min_m(), 100.0);
+    assert_eq!(u.airframe.r_min_m(), 100.0);
 }
 
 #[test]

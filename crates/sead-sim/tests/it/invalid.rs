@@ -2,6 +2,7 @@
 //! the messages listed in its `.expected` sibling (file, line, column, field path, message).
 
 use std::path::{Path, PathBuf};
+#[cfg(feature = "cli")]
 use std::process::Command;
 
 use sead_sim::ScenarioError;
@@ -90,6 +91,7 @@ fn every_invalid_fixture_is_rejected_by_the_library_with_its_expected_messages()
     }
 }
 
+#[cfg(feature = "cli")]
 #[test]
 fn sead_check_exits_non_zero_on_every_invalid_fixture_and_names_line_and_field() {
     for f in invalid_files() {

@@ -3,12 +3,14 @@
 // Helpers outside #[test] functions unwrap too: a failure there is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod bounds;
+// The `sead` binary is built only with the `cli` feature (on by default).
+#[cfg(feature = "cli")]
 mod cli;
 mod fixtures;
 mod format;
 mod invalid;
 mod pipeline;
-mod plan;
 mod props;
 
 use std::path::PathBuf;

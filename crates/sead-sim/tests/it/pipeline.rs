@@ -48,7 +48,7 @@ fn paper_mission_is_planned_verified_and_simulated() {
         .uavs
         .iter()
         .zip(paper().uavs())
-        .map(|(s, u)| s.original_length_m / u.speed_max_mps)
+        .map(|(s, u)| u.airframe.min_time_s(s.original_length_m))
         .fold(0.0, f64::max);
     assert!((eta - largest_t_min).abs() < 1e-9);
     for (s, f) in plan.schedule.uavs.iter().zip(&plan.simulation.flights) {

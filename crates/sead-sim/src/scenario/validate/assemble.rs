@@ -30,7 +30,6 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
     let mut uavs = Vec::with_capacity(checked.uavs.len());
     for (i, (u, d)) in s.uavs.iter().zip(checked.uavs).enumerate() {
         let assignment = d.assignment?;
-        let speed = d.speed?;
         let safety_radius_m = d.safety_radius_m?;
         uavs.push(ValidUav {
             uav_id: u.uav_id.clone(),
@@ -38,9 +37,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
             start: d.start?,
             goal: assignment.goal?,
             target_id: s.targets.get(assignment.target_index)?.target_id.clone(),
-            speed_min_mps: speed.min_speed_mps,
-            speed_max_mps: speed.max_speed_mps,
-            turn_rate_radps: d.turn_rate_radps?,
+            airframe: d.airframe?,
             safety_radius_m,
             arrival_offset_s: checked.arrival_offsets_s.get(i).copied().unwrap_or(0.0),
             threat_field: inflated_field(&threats, safety_radius_m)?,

@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use sead_dubins::Airframe;
 use sead_geom::{Pose2, Threat};
 
 use super::ValidArea;
@@ -50,11 +51,11 @@ impl<'s> UavIds<'s> {
 
 /// The speed range `[v_min, v_max]` of a UAV, checked: `0 < v_min <= v_max`, m/s.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct SpeedRange {
+struct SpeedRange {
     /// v_min, m/s.
-    pub(super) min_speed_mps: f64,
+    min_speed_mps: f64,
     /// v_max, m/s.
-    pub(super) max_speed_mps: f64,
+    max_speed_mps: f64,
 }
 
 /// Which rendezvous point a UAV is assigned to.
@@ -72,10 +73,8 @@ pub(super) struct Assignment {
 pub(super) struct UavDraft {
     /// Start pose.
     pub(super) start: Option<Pose2>,
-    /// Speed range.
-    pub(super) speed: Option<SpeedRange>,
-    /// Turn rate omega, rad/s.
-    pub(super) turn_rate_radps: Option<f64>,
+    /// Speed range and turn rate, when both checked.
+    pub(super) airframe: Option<Airframe>,
     /// Safety radius, metres (0 when the file gives none).
     pub(super) safety_radius_m: Option<f64>,
     /// Its rendezvous point, set by the target step.
@@ -128,10 +127,13 @@ pub(super) fn check_uavs(
             Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
             None => Some(0.0),
         };
+        // Both parts checked as Airframe::new checks them, so it cannot fail here.
+        let airframe = speed
+            .zip(turn_rate_radps)
+            .and_then(|(v, omega)| Airframe::new(v.min_speed_mps, v.max_speed_mps, omega).ok());
         drafts.push(UavDraft {
             start: position.zip(heading).map(|(p, h)| Pose2::at(p, h)),
-            speed,
-            turn_rate_radps,
+            airframe,
             safety_radius_m,
             assignment: None,
         });

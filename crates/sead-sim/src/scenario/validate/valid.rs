@@ -1,6 +1,7 @@
 //! The checked scenario: what [`Scenario::validate`](crate::scenario::Scenario::validate)
 //! builds and the pipeline reads.
 
+use sead_dubins::Airframe;
 use sead_geom::{Point2, Pose2, Threat, ThreatField, ThreatSpec};
 
 use crate::scenario::{ArrivalMode, GeoOrigin, PlannerSettings};
@@ -47,12 +48,9 @@ pub struct ValidUav {
     pub goal: Pose2,
     /// The target this UAV attacks.
     pub target_id: String,
-    /// Minimum speed v_min, m/s (> 0).
-    pub speed_min_mps: f64,
-    /// Maximum speed v_max, m/s (>= v_min).
-    pub speed_max_mps: f64,
-    /// Maximum turn rate omega, rad/s (> 0).
-    pub turn_rate_radps: f64,
+    /// Speed range `[v_min, v_max]` and maximum turn rate omega, and so the turn radii
+    /// `v / omega` (the file's `speed_range_mps` and `turn_rate_radps`).
+    pub airframe: Airframe,
     /// Clearance kept from every threat, metres (0 when the file gives none).
     pub safety_radius_m: f64,
     /// Arrival offset after the common arrival time, seconds (0 for simultaneous arrival).
@@ -71,9 +69,7 @@ impl PartialEq for ValidUav {
             && self.start == other.start
             && self.goal == other.goal
             && self.target_id == other.target_id
-            && self.speed_min_mps == other.speed_min_mps
-            && self.speed_max_mps == other.speed_max_mps
-            && self.turn_rate_radps == other.turn_rate_radps
+            && self.airframe == other.airframe
             && self.safety_radius_m == other.safety_radius_m
             && self.arrival_offset_s == other.arrival_offset_s
             && self.threat_field.threats() == other.threat_field.threats()
@@ -88,35 +84,16 @@ impl ValidUav {
         &self.threat_field
     }
 
-    /// Turn radius at `speed_mps`: `v / omega`, metres (paper Eq. (2)).
-    pub fn turn_radius_m(&self, speed_mps: f64) -> f64 {
-        speed_mps / self.turn_rate_radps
-    }
-
     /// Turn radius at v_max, metres: the radius Dubins paths are planned with (paper
-    /// Sec. 6.2.4, "DPL is computed at the maximal flight speed").
+    /// Sec. 6.2.4, "DPL is computed at the maximal flight speed"); the airframe's
+    /// [`Airframe::r_max_m`].
     pub fn r_max_m(&self) -> f64 {
-        self.turn_radius_m(self.speed_max_mps)
-    }
-
-    /// Turn radius at v_min, metres.
-    pub fn r_min_m(&self) -> f64 {
-        self.turn_radius_m(self.speed_min_mps)
+        self.airframe.r_max_m()
     }
 
     /// Straight-line distance from start to goal, metres (a lower bound of any path).
     pub fn straight_distance_m(&self) -> f64 {
         self.start.position.distance(self.goal.position)
-    }
-
-    /// Shortest flight time over `distance_m`: `D / v_max`, seconds (paper Eq. (19)).
-    pub fn min_flight_time_s(&self, distance_m: f64) -> f64 {
-        distance_m / self.speed_max_mps
-    }
-
-    /// Longest flight time over `distance_m` without path control: `D / v_min`, seconds.
-    pub fn max_flight_time_s(&self, distance_m: f64) -> f64 {
-        distance_m / self.speed_min_mps
     }
 }
 

@@ -1,12 +1,12 @@
-//! The threat-free plan printed by `sead plan`.
+//! The threat-free bounds printed by `sead bounds`.
 
-use sead_sim::plan::plan;
+use sead_sim::bounds::dubins_bounds;
 use sead_sim::scenario::paper_sead;
 
 #[test]
-fn threat_free_plan_uses_eq19_windows_over_the_dubins_length() {
+fn threat_free_bounds_use_eq19_windows_over_the_dubins_length() {
     let v = paper_sead().unwrap().validate().unwrap();
-    let p = plan(&v).unwrap();
+    let p = dubins_bounds(&v).unwrap();
     assert_eq!(p.legs.len(), 8);
     for (leg, u) in p.legs.iter().zip(v.uavs()) {
         let d =
@@ -21,8 +21,8 @@ fn threat_free_plan_uses_eq19_windows_over_the_dubins_length() {
             "{}",
             leg.uav_id
         );
-        assert!((leg.min_time_s - leg.dubins_m / u.speed_max_mps).abs() < 1e-9);
-        assert!((leg.max_time_s - leg.dubins_m / u.speed_min_mps).abs() < 1e-9);
+        assert!((leg.min_time_s - u.airframe.min_time_s(leg.dubins_m)).abs() < 1e-9);
+        assert!((leg.max_time_s - u.airframe.max_time_s(leg.dubins_m)).abs() < 1e-9);
     }
     let eta = p.legs.iter().map(|l| l.min_time_s).fold(0.0, f64::max);
     assert_eq!(p.eta_s, eta);
@@ -40,9 +40,9 @@ fn threat_free_plan_uses_eq19_windows_over_the_dubins_length() {
 }
 
 #[test]
-fn plan_text_lists_every_uav_with_its_times() {
+fn bounds_text_lists_every_uav_with_its_times() {
     let v = paper_sead().unwrap().validate().unwrap();
-    let text = plan(&v).unwrap().to_string();
+    let text = dubins_bounds(&v).unwrap().to_string();
     for id in ["U1", "U2", "U3", "U4", "U5", "U6", "U7", "U8"] {
         assert!(text.contains(&format!("  {id} ")), "{text}");
     }

@@ -34,10 +34,10 @@ pub struct ThreatFreeLeg {
     pub arrival_offset_s: f64,
 }
 
-/// The threat-free plan of a scenario.
+/// The threat-free bounds of a scenario (what `sead bounds` prints).
 #[derive(Clone, Debug)]
 #[non_exhaustive]
-pub struct ThreatFreePlan<'a> {
+pub struct ThreatFreeBounds<'a> {
     /// The checked scenario.
     pub scenario: &'a ValidScenario,
     /// One leg per UAV, in scenario order.
@@ -47,7 +47,7 @@ pub struct ThreatFreePlan<'a> {
     pub eta_s: f64,
 }
 
-impl ThreatFreePlan<'_> {
+impl ThreatFreeBounds<'_> {
     /// UAVs that could meet `eta_s` by speed control alone on their threat-free Dubins path
     /// (the others would need path control: a detour or circling).
     pub fn speed_controllable(&self) -> impl Iterator<Item = &ThreatFreeLeg> {
@@ -58,12 +58,12 @@ impl ThreatFreePlan<'_> {
     }
 }
 
-/// Plans `scenario`: for now the threat-free bound (see the module docs).
+/// The threat-free Dubins bound of every UAV of `scenario` (see the module docs).
 ///
 /// # Errors
 /// A Dubins query error; none can occur for a validated scenario (finite poses, positive
 /// radii), but the error is passed on rather than hidden.
-pub fn plan(scenario: &ValidScenario) -> Result<ThreatFreePlan<'_>, DubinsError> {
+pub fn dubins_bounds(scenario: &ValidScenario) -> Result<ThreatFreeBounds<'_>, DubinsError> {
     let legs = scenario
         .uavs()
         .iter()
@@ -74,8 +74,8 @@ pub fn plan(scenario: &ValidScenario) -> Result<ThreatFreePlan<'_>, DubinsError>
                 uav_id: u.uav_id.clone(),
                 distance_m: d,
                 dubins_m,
-                min_time_s: u.min_flight_time_s(dubins_m),
-                max_time_s: u.max_flight_time_s(dubins_m),
+                min_time_s: u.airframe.min_time_s(dubins_m),
+                max_time_s: u.airframe.max_time_s(dubins_m),
                 arrival_offset_s: u.arrival_offset_s,
             })
         })
@@ -84,14 +84,14 @@ pub fn plan(scenario: &ValidScenario) -> Result<ThreatFreePlan<'_>, DubinsError>
         .iter()
         .map(|l| l.min_time_s - l.arrival_offset_s)
         .fold(0.0, f64::max);
-    Ok(ThreatFreePlan {
+    Ok(ThreatFreeBounds {
         scenario,
         legs,
         eta_s,
     })
 }
 
-impl fmt::Display for ThreatFreePlan<'_> {
+impl fmt::Display for ThreatFreeBounds<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", Summary(self.scenario))?;
         writeln!(f)?;
