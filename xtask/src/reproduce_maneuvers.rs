@@ -4,20 +4,21 @@
 //! 3.03 km), one circling loop (+1.89 km = 2 pi r, 4.92 km) and a 0.8 km detour (3.83 km),
 //! without a threat (Fig. 10) and with an ellipse of azimuth pi/6 (Fig. 11) placed on the
 //! first detour candidate so that the seeded search must retry. Writes
-//! `target/reproduce/maneuvers/fig10.svg` and `fig11.svg`.
+//! `target/reproduce/maneuvers/fig10.svg` and `fig11.svg` (drawn with `sead_sim::draw`: the
+//! paths as exact arcs and segments, heading arrows at S, E and the detour pose B).
 
 use std::path::PathBuf;
 
 use anyhow::Context;
 use sead_dubins::DubinsPath;
-use sead_geom::{Point2, Primitive, ThreatField, ThreatSpec};
+use sead_geom::{Point2, ThreatField, ThreatSpec};
 use sead_rendezvous::paper::{SEC54_DETOUR_M, SEC54_GOAL, SEC54_RADIUS_M, SEC54_START};
 use sead_rendezvous::{
     DetourParams, FlightPath, Lengthened, PathChange, insert_detour, insert_loops, paper,
     rng_from_seed,
 };
+use sead_sim::draw::{Drawing, Frame, LineStyle, ShapeStyle};
 use svg::Document;
-use svg::node::element::{Circle, Ellipse, Group, Polyline, Text};
 
 /// Arguments.
 #[derive(clap::Args)]
@@ -33,7 +34,6 @@ pub struct Args {
 struct Case {
     name: &'static str,
     field: ThreatField,
-    spec: Option<ThreatSpec>,
     circling: Lengthened,
     detour: Lengthened,
 }
@@ -74,14 +74,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Case {
             name: "Fig. 10 (no threat)",
             field: empty,
-            spec: None,
             circling: c10,
             detour: d10,
         },
         Case {
             name: "Fig. 11 (ellipse, azimuth pi/6)",
             field,
-            spec: Some(spec.clone()),
             circling: c11,
             detour: d11,
         },
@@ -176,116 +174,44 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// World metres to SVG: x right, y up, 1 px = 5 m, origin at (0, 0) km... (0.0, 4.5) km.
-const SCALE: f64 = 0.2;
-const X0_M: f64 = 0.0;
-const Y1_M: f64 = 4500.0;
-
-fn px(p: Point2) -> (f64, f64) {
-    ((p.x - X0_M) * SCALE, (Y1_M - p.y) * SCALE)
-}
-
-fn polyline(prims: &[Primitive], color: &str, width: f64, dash: Option<&str>) -> Polyline {
-    let mut pts = String::new();
-    for p in prims {
-        let n = ((p.length_m() / 5.0).ceil() as usize).max(1);
-        for i in 0..=n {
-            let (x, y) = px(p.point_at(p.length_m() * i as f64 / n as f64));
-            pts.push_str(&format!("{x:.2},{y:.2} "));
-        }
-    }
-    let mut line = Polyline::new()
-        .set("points", pts)
-        .set("fill", "none")
-        .set("stroke", color)
-        .set("stroke-width", width);
-    if let Some(d) = dash {
-        line = line.set("stroke-dasharray", d);
-    }
-    line
-}
-
-fn dot(p: Point2, color: &str, label: &str) -> Group {
-    let (x, y) = px(p);
-    Group::new()
-        .add(
-            Circle::new()
-                .set("cx", x)
-                .set("cy", y)
-                .set("r", 3.5)
-                .set("fill", color),
-        )
-        .add(
-            Text::new(label)
-                .set("x", x + 5.0)
-                .set("y", y - 5.0)
-                .set("font-size", 12)
-                .set("font-family", "sans-serif"),
-        )
-}
+/// The figures show the world square [0, 4.5] km at 1 px = 5 m.
+const SIZE_M: f64 = 4500.0;
+const PX_PER_M: f64 = 0.2;
+/// Length of the heading arrows, pixels.
+const ARROW_PX: f64 = 30.0;
 
 fn draw(original: &FlightPath, case: &Case) -> Document {
-    let (w, h) = (4500.0 * SCALE, 4500.0 * SCALE);
-    let mut doc = Document::new()
-        .set("viewBox", (0.0, 0.0, w, h))
-        .set("width", w)
-        .set("height", h)
-        .add(
-            svg::node::element::Rectangle::new()
-                .set("width", w)
-                .set("height", h)
-                .set("fill", "white"),
-        );
-    if let Some(ThreatSpec::Ellipse {
-        center_m,
-        semi_minor_m,
-        axis_ratio,
-        azimuth_rad,
-    }) = &case.spec
-    {
-        let (cx, cy) = px(Point2::from(*center_m));
-        doc = doc.add(
-            Ellipse::new()
-                .set("cx", cx)
-                .set("cy", cy)
-                .set("rx", semi_minor_m * axis_ratio * SCALE)
-                .set("ry", semi_minor_m * SCALE)
-                .set(
-                    "transform",
-                    format!("rotate({:.4} {cx:.2} {cy:.2})", -azimuth_rad.to_degrees()),
-                )
-                .set("fill", "#f4a6a6")
-                .set("stroke", "#b22222"),
-        );
-    }
-    doc = doc
-        .add(polyline(original.primitives(), "#222222", 2.0, None))
-        .add(polyline(
+    let frame = Frame::new(Point2::new(0.0, 0.0), Point2::new(SIZE_M, SIZE_M), PX_PER_M);
+    let start = original.start_pose();
+    let end = original.end_pose();
+    let mut drawing = Drawing::new(frame)
+        .background("white", None)
+        .threats(case.field.threats(), &ShapeStyle::THREAT)
+        .path(original.primitives(), &LineStyle::solid("#222222", 2.0))
+        .path(
             case.circling.path.primitives(),
-            "#1f77b4",
-            1.5,
-            Some("6 3"),
-        ))
-        .add(polyline(
+            &LineStyle::dashed("#1f77b4", 1.5, "6 3"),
+        )
+        .path(
             case.detour.path.primitives(),
-            "#2ca02c",
-            1.5,
-            Some("2 2"),
-        ));
-    doc = doc
-        .add(dot(original.start_pose().position, "black", "S (1, 1)"))
-        .add(dot(original.end_pose().position, "black", "E (3, 3)"));
+            &LineStyle::dashed("#2ca02c", 1.5, "2 2"),
+        )
+        .arrow(start, ARROW_PX, "black")
+        .arrow(end, ARROW_PX, "black")
+        .point(start.position, "black", "S (1, 1)")
+        .point(end.position, "black", "E (3, 3)");
     if let PathChange::Loops { at_m, .. } = case.circling.change {
-        doc = doc.add(dot(original.pose_at(at_m).position, "#1f77b4", "A_C"));
+        drawing = drawing.point(original.pose_at(at_m).position, "#1f77b4", "A_C");
     }
     if let PathChange::Detour {
         b1_m, b2_m, pose_b, ..
     } = case.detour.change
     {
-        doc = doc
-            .add(dot(original.pose_at(b1_m).position, "#2ca02c", "B1"))
-            .add(dot(original.pose_at(b2_m).position, "#2ca02c", "B2"))
-            .add(dot(pose_b.position, "#2ca02c", "B"));
+        drawing = drawing
+            .point(original.pose_at(b1_m).position, "#2ca02c", "B1")
+            .point(original.pose_at(b2_m).position, "#2ca02c", "B2")
+            .arrow(pose_b, ARROW_PX, "#2ca02c")
+            .point(pose_b.position, "#2ca02c", "B");
     }
     let legend = format!(
         "{}: original {:.2} km (black), circling {:.2} km (blue), detour {:.2} km (green, {} tries)",
@@ -295,11 +221,5 @@ fn draw(original: &FlightPath, case: &Case) -> Document {
         case.detour.path.length_m() / 1000.0,
         case.detour.tries
     );
-    doc.add(
-        Text::new(legend)
-            .set("x", 10)
-            .set("y", 20)
-            .set("font-size", 13)
-            .set("font-family", "sans-serif"),
-    )
+    drawing.text(10.0, 20.0, &legend, 13.0).into_document()
 }

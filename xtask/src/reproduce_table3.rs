@@ -340,161 +340,41 @@ const COLOURS: [&str; 6] = [
 ];
 
 fn fig12(setup: &Setup, best: &[(String, Vec<[f64; 2]>)]) -> svg::Document {
-    use svg::node::element::{Circle, Ellipse, Polygon, Polyline, Rectangle, Text};
+    use sead_sim::draw::{Drawing, Frame, LineStyle, ShapeStyle};
     let (min, max) = setup.area;
-    let scale = 800.0 / (max.x - min.x).max(max.y - min.y);
-    let px = |x: f64, y: f64| ((x - min.x) * scale, (max.y - y) * scale);
-    let (w, h) = ((max.x - min.x) * scale, (max.y - min.y) * scale);
-    let mut doc = svg::Document::new()
-        .set("viewBox", (0.0, 0.0, w + 190.0, h))
-        .set("width", w + 190.0)
-        .set("height", h)
-        .add(
-            Rectangle::new()
-                .set("width", w)
-                .set("height", h)
-                .set("fill", "#fafafa")
-                .set("stroke", "#999"),
-        );
-    for spec in &setup.specs {
-        let fill = ("fill", "#f4a6a6");
-        let stroke = ("stroke", "#b22222");
-        match spec {
-            ThreatSpec::Circle { center_m, radius_m } => {
-                let (cx, cy) = px(center_m[0], center_m[1]);
-                doc = doc.add(
-                    Circle::new()
-                        .set("cx", cx)
-                        .set("cy", cy)
-                        .set("r", radius_m * scale)
-                        .set(fill.0, fill.1)
-                        .set(stroke.0, stroke.1),
-                );
-            }
-            ThreatSpec::Triangle {
-                center_m,
-                side_m,
-                azimuth_rad,
-            } => {
-                let r = side_m / 3f64.sqrt();
-                let pts: Vec<String> = (0..3)
-                    .map(|k| {
-                        let a = azimuth_rad + k as f64 * std::f64::consts::TAU / 3.0;
-                        let (x, y) = px(center_m[0] + r * a.cos(), center_m[1] + r * a.sin());
-                        format!("{x:.2},{y:.2}")
-                    })
-                    .collect();
-                doc = doc.add(
-                    Polygon::new()
-                        .set("points", pts.join(" "))
-                        .set(fill.0, fill.1)
-                        .set(stroke.0, stroke.1),
-                );
-            }
-            ThreatSpec::Ellipse {
-                center_m,
-                semi_minor_m,
-                axis_ratio,
-                azimuth_rad,
-            } => {
-                let (cx, cy) = px(center_m[0], center_m[1]);
-                doc = doc.add(
-                    Ellipse::new()
-                        .set("cx", cx)
-                        .set("cy", cy)
-                        .set("rx", semi_minor_m * axis_ratio * scale)
-                        .set("ry", semi_minor_m * scale)
-                        .set(
-                            "transform",
-                            format!("rotate({:.3} {cx:.2} {cy:.2})", -azimuth_rad.to_degrees()),
-                        )
-                        .set(fill.0, fill.1)
-                        .set(stroke.0, stroke.1),
-                );
-            }
-            ThreatSpec::Polygon { vertices_m } => {
-                let pts: Vec<String> = vertices_m
-                    .iter()
-                    .map(|v| {
-                        let (x, y) = px(v[0], v[1]);
-                        format!("{x:.2},{y:.2}")
-                    })
-                    .collect();
-                doc = doc.add(
-                    Polygon::new()
-                        .set("points", pts.join(" "))
-                        .set(fill.0, fill.1)
-                        .set(stroke.0, stroke.1),
-                );
-            }
-        }
-    }
+    let frame = Frame::fitting(min, max, 800.0);
+    // The threats as written, without the UAV's safety radius (the specs were validated
+    // when the scenario was loaded).
+    let threats: Vec<sead_geom::Threat> = setup
+        .specs
+        .iter()
+        .filter_map(|spec| sead_geom::Threat::from_spec(spec).ok())
+        .collect();
+    let mut drawing = Drawing::with_side_panel(frame, 190.0)
+        .background("#fafafa", Some("#999"))
+        .threats(&threats, &ShapeStyle::THREAT);
     for (k, (name, pts)) in best.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
-        let points: Vec<String> = pts
-            .iter()
-            .map(|p| {
-                let (x, y) = px(p[0], p[1]);
-                format!("{x:.2},{y:.2}")
-            })
-            .collect();
-        doc = doc.add(
-            Polyline::new()
-                .set("points", points.join(" "))
-                .set("fill", "none")
-                .set("stroke", colour)
-                .set("stroke-width", 2.0)
-                .set("stroke-dasharray", if k < 2 { "none" } else { "6 3" }),
-        );
-        let ly = 30.0 + 22.0 * k as f64;
-        doc = doc
-            .add(
-                Rectangle::new()
-                    .set("x", w + 12.0)
-                    .set("y", ly - 10.0)
-                    .set("width", 22)
-                    .set("height", 4)
-                    .set("fill", colour),
-            )
-            .add(
-                Text::new(name.clone())
-                    .set("x", w + 40.0)
-                    .set("y", ly)
-                    .set("font-size", 14)
-                    .set("font-family", "sans-serif"),
-            );
+        let points: Vec<Point2> = pts.iter().map(|&p| Point2::from(p)).collect();
+        let dash = if k < 2 { "none" } else { "6 3" };
+        drawing = drawing
+            .polyline(&points, &LineStyle::dashed(colour, 2.0, dash))
+            .legend_entry(k, colour, name);
     }
-    for (p, label) in [
-        (setup.start.position, "start"),
-        (setup.goal.position, "goal"),
-    ] {
-        let (x, y) = px(p.x, p.y);
-        doc = doc
-            .add(
-                Circle::new()
-                    .set("cx", x)
-                    .set("cy", y)
-                    .set("r", 5)
-                    .set("fill", "black"),
-            )
-            .add(
-                Text::new(label)
-                    .set("x", x + 8.0)
-                    .set("y", y - 8.0)
-                    .set("font-size", 13)
-                    .set("font-family", "sans-serif"),
-            );
-    }
-    doc.add(
-        Text::new(format!(
-            "Fig. 12 (reproduced): best path of each planner, {}",
-            setup.name
-        ))
-        .set("x", 10)
-        .set("y", h - 10.0)
-        .set("font-size", 13)
-        .set("font-family", "sans-serif"),
-    )
+    let h = frame.height_px();
+    drawing
+        .point(setup.start.position, "black", "start")
+        .point(setup.goal.position, "black", "goal")
+        .text(
+            10.0,
+            h - 10.0,
+            &format!(
+                "Fig. 12 (reproduced): best path of each planner, {}",
+                setup.name
+            ),
+            13.0,
+        )
+        .into_document()
 }
 
 /// Runs the task.

@@ -11,6 +11,7 @@
 //!   UAV's waypoints planned in parallel, Dubins smoothing at `r_max`, the cooperative
 //!   rendezvous, then an independent verification and a time-stepped flight simulation.
 //! - [`bounds`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
+//! - [`draw`]: SVG drawings of threats, paths, points and headings in the mission area.
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -31,6 +32,7 @@
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
 pub mod bounds;
+pub mod draw;
 pub mod error;
 pub mod pipeline;
 pub mod scenario;
