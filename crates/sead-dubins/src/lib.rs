@@ -61,5 +61,5 @@ mod word;
 pub use chain::DubinsChain;
 pub use error::DubinsError;
 pub use heading::{Bisector, HeadingRule, PointAtNext};
-pub use path::DubinsPath;
+pub use path::{DubinsPath, Primitives};
 pub use word::{SegmentKind, Word};

@@ -341,25 +341,79 @@ impl DubinsPath {
         Ok(())
     }
 
-    /// The non-empty pieces as sead-geom primitives, in flight order: a turn is an [`Arc`]
-    /// (left = positive sweep), the straight a [`Segment`]. Pieces of zero length are
-    /// skipped, so a zero-length path gives none. Each primitive starts where the previous
-    /// one ends and the points along them are those of [`DubinsPath::pose_at`].
+    /// The non-empty pieces as sead-geom primitives, in flight order, without allocating:
+    /// a turn is an [`Arc`] (left = positive sweep), the straight a [`Segment`]. Pieces of
+    /// zero length are skipped, so a zero-length path gives none and any path at most
+    /// three. Each primitive starts where the previous one ends and the points along them
+    /// are those of [`DubinsPath::pose_at`].
+    ///
+    /// ```
+    /// use sead_dubins::DubinsPath;
+    /// use sead_geom::{Pose2, Primitive};
+    /// let path = DubinsPath::shortest(Pose2::new(0.0, 0.0, 0.0), Pose2::new(0.0, 100.0, 3.0), 30.0)?;
+    /// let length_m: f64 = path.primitives_iter().map(|p| p.length_m()).sum();
+    /// assert!((length_m - path.length_m()).abs() < 1e-9);
+    /// assert!(path.primitives_iter().eq(path.primitives()));
+    /// # Ok::<(), sead_dubins::DubinsError>(())
+    /// ```
+    #[inline]
+    pub fn primitives_iter(&self) -> Primitives {
+        Primitives {
+            pieces: self.pieces(),
+            next: 0,
+            radius_m: self.radius_m,
+        }
+    }
+
+    /// The primitives of [`DubinsPath::primitives_iter`], collected.
     pub fn primitives(&self) -> Vec<Primitive> {
         let mut out = Vec::with_capacity(3);
         self.push_primitives(&mut out);
         out
     }
 
-    /// As [`DubinsPath::primitives`], appending to `out`.
+    /// The primitives of [`DubinsPath::primitives_iter`], appended to `out`.
     pub fn push_primitives(&self, out: &mut Vec<Primitive>) {
-        for piece in self.pieces() {
-            if piece.length_m > 0.0 {
-                out.push(primitive(piece, self.radius_m));
-            }
-        }
+        out.extend(self.primitives_iter());
     }
 }
+
+/// The non-empty pieces of a [`DubinsPath`] as primitives, in flight order: the iterator
+/// of [`DubinsPath::primitives_iter`]. It holds the three pieces by value (no allocation,
+/// no borrow of the path).
+#[derive(Clone, Debug)]
+pub struct Primitives {
+    pieces: [Piece; 3],
+    /// Index of the next piece to look at (3 when done).
+    next: usize,
+    radius_m: f64,
+}
+
+impl Iterator for Primitives {
+    type Item = Primitive;
+
+    #[inline]
+    fn next(&mut self) -> Option<Primitive> {
+        while let Some(piece) = self.pieces.get(self.next).copied() {
+            self.next += 1;
+            if piece.length_m > 0.0 {
+                return Some(primitive(piece, self.radius_m));
+            }
+        }
+        None
+    }
+
+    #[inline]
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.pieces.get(self.next..).unwrap_or_default();
+        let n = left.iter().filter(|p| p.length_m > 0.0).count();
+        (n, Some(n))
+    }
+}
+
+impl ExactSizeIterator for Primitives {}
+
+impl core::iter::FusedIterator for Primitives {}
 
 /// The primitive of one piece.
 fn primitive(piece: Piece, r: f64) -> Primitive {
@@ -451,6 +505,49 @@ mod tests {
         let p = DubinsPath::shortest(a, b, 10.0).unwrap();
         assert!((p.length_m() - 50.0).abs() < 1e-9);
         assert_eq!(p.primitives().len(), 1);
+    }
+
+    /// `primitives()` before it became a wrapper over `primitives_iter`, verbatim.
+    fn primitives_before_the_iterator(path: &DubinsPath) -> Vec<Primitive> {
+        let mut out = Vec::with_capacity(3);
+        for piece in path.pieces() {
+            if piece.length_m > 0.0 {
+                out.push(primitive(piece, path.radius_m));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn primitives_iter_equals_the_collected_primitives_bit_for_bit() {
+        let start = Pose2::new(0.0, 0.0, 0.0);
+        let goals = [
+            start,                                // zero length
+            Pose2::new(50.0, 0.0, 0.0),           // straight only
+            Pose2::new(40.0, 140.0, FRAC_PI_2),   // at r = 40: quarter turn, then straight
+            Pose2::new(500.0, 1500.0, FRAC_PI_4), // three pieces
+            Pose2::new(-30.0, 5.0, PI),           // CCC or CSC
+            Pose2::new(0.0, 0.0, PI),             // turn on the spot
+        ];
+        let mut seen = [0usize; 4];
+        for goal in goals {
+            for radius_m in [7.0, 40.0, 400.0] {
+                for path in DubinsPath::all_words(start, goal, radius_m)
+                    .unwrap()
+                    .into_iter()
+                    .flatten()
+                {
+                    let old = primitives_before_the_iterator(&path);
+                    seen[old.len()] += 1;
+                    let iter = path.primitives_iter();
+                    assert_eq!(iter.len(), old.len());
+                    assert_eq!(iter.collect::<Vec<_>>(), old);
+                    assert_eq!(path.primitives(), old);
+                }
+            }
+        }
+        // The cases cover paths of zero, one, two (where a word degenerates) and three pieces.
+        assert!(seen.iter().all(|&n| n > 0), "{seen:?}");
     }
 
     #[test]

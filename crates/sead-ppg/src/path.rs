@@ -4,8 +4,8 @@
 
 use std::collections::VecDeque;
 
-use sead_dubins::{DubinsChain, DubinsPath, PointAtNext, Word};
-use sead_geom::{Aabb, Arc, Point2, Primitive, Segment, ThreatField};
+use sead_dubins::{DubinsChain, DubinsPath, PointAtNext};
+use sead_geom::{Aabb, Point2, Primitive, Segment, ThreatField};
 use serde::{Deserialize, Serialize};
 
 use crate::{PlanRequest, PpgError};
@@ -114,12 +114,11 @@ pub fn smooth(req: &PlanRequest<'_>, waypoints: &[Point2]) -> Result<DubinsChain
 
 /// Some primitive of `chain` enters a threat (exact).
 pub fn chain_intersects(field: &ThreatField, chain: &DubinsChain) -> bool {
-    chain.legs().iter().any(|leg| {
-        leg_primitives(leg)
-            .iter()
-            .flatten()
-            .any(|p| field.intersects(p))
-    })
+    chain
+        .legs()
+        .iter()
+        .flat_map(DubinsPath::primitives_iter)
+        .any(|p| field.intersects(&p))
 }
 
 /// Length of `chain` inside threats, metres (exact, summed over threats).
@@ -127,45 +126,9 @@ pub fn chain_exposure_m(field: &ThreatField, chain: &DubinsChain) -> f64 {
     chain
         .legs()
         .iter()
-        .flat_map(|leg| leg_primitives(leg).into_iter().flatten())
+        .flat_map(DubinsPath::primitives_iter)
         .map(|p| field.exposure_m(&p))
         .sum()
-}
-
-/// The three pieces of `path` as primitives, `None` for a zero-length piece. Allocation free.
-pub(crate) fn leg_primitives(path: &DubinsPath) -> [Option<Primitive>; 3] {
-    let kinds: [u8; 3] = match path.word() {
-        Word::LSL => *b"LSL",
-        Word::LSR => *b"LSR",
-        Word::RSL => *b"RSL",
-        Word::RSR => *b"RSR",
-        Word::RLR => *b"RLR",
-        Word::LRL => *b"LRL",
-    };
-    let lengths = path.segment_lengths_m();
-    let radius_m = path.radius_m();
-    let mut out = [None; 3];
-    let mut s_m = 0.0;
-    for i in 0..3 {
-        let len = lengths[i];
-        if len > 0.0 {
-            let pose = if i == 0 {
-                path.start()
-            } else {
-                path.pose_at(s_m)
-            };
-            out[i] = Some(match kinds[i] {
-                b'L' => Primitive::Arc(Arc::from_pose(pose, radius_m, true, len)),
-                b'R' => Primitive::Arc(Arc::from_pose(pose, radius_m, false, len)),
-                _ => Primitive::Segment(Segment::new(
-                    pose.position,
-                    pose.position + pose.direction() * len,
-                )),
-            });
-        }
-        s_m += len;
-    }
-    out
 }
 
 /// `false` only when there is provably no threat-free path from `a` to `b` inside `domain`.

@@ -6,8 +6,6 @@ use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, Threat, ThreatField, Th
 use sead_swarm::{Problem, SwarmRng};
 use serde::{Deserialize, Serialize};
 
-use crate::path::leg_primitives;
-
 /// The penalty factor delta of Eqs. (16)-(17), metres: the paper's 1000 in its length unit,
 /// the kilometre (its coordinates, Table 7 and Sec. 3.2, are in km), i.e. 1000 km = 1e6 m.
 ///
@@ -290,8 +288,8 @@ impl<'f> WaypointProblem<'f> {
             let leg = DubinsPath::shortest(pose, next, self.turn_radius_m).ok()?;
             length_m += leg.length_m();
             if count_hits {
-                for prim in leg_primitives(&leg).iter().flatten() {
-                    hits += self.field.count_intersecting(prim);
+                for prim in leg.primitives_iter() {
+                    hits += self.field.count_intersecting(&prim);
                 }
             }
             pose = next;

@@ -3,7 +3,7 @@
 use core::f64::consts::PI;
 
 use proptest::prelude::*;
-use sead_dubins::{DubinsPath, Word};
+use sead_dubins::{DubinsPath, SegmentKind, Word};
 use sead_geom::{Pose2, Primitive, Vec2};
 
 use crate::heading_error;
@@ -135,6 +135,36 @@ proptest! {
         for w in samples.windows(2) {
             let dh = (w[1].heading_rad - w[0].heading_rad).abs();
             prop_assert!(dh <= step / r * (1.0 + 1e-9) + 1e-12, "turn {} over {}", dh, step);
+        }
+    }
+
+    #[test]
+    fn primitives_iter_gives_the_words_non_empty_pieces((a, b, r) in any_query()) {
+        for p in DubinsPath::all_words(a, b, r).unwrap().into_iter().flatten() {
+            let expected: Vec<(SegmentKind, f64)> = p
+                .word()
+                .segments()
+                .into_iter()
+                .zip(p.segment_lengths_m())
+                .filter(|&(_, len)| len > 0.0)
+                .collect();
+            let iter = p.primitives_iter();
+            prop_assert_eq!(iter.len(), expected.len());
+            let got: Vec<Primitive> = iter.collect();
+            prop_assert_eq!(got.len(), expected.len());
+            for (prim, &(kind, len)) in got.iter().zip(&expected) {
+                let got_kind = match prim {
+                    Primitive::Arc(arc) if arc.sweep_rad > 0.0 => SegmentKind::Left,
+                    Primitive::Arc(_) => SegmentKind::Right,
+                    Primitive::Segment(_) => SegmentKind::Straight,
+                };
+                prop_assert_eq!(got_kind, kind);
+                prop_assert!((prim.length_m() - len).abs() <= 1e-9 * len.max(1.0));
+            }
+            prop_assert_eq!(&got, &p.primitives());
+            let mut pushed = vec![Primitive::Segment(sead_geom::Segment::new(a.position, b.position))];
+            p.push_primitives(&mut pushed);
+            prop_assert_eq!(&pushed[1..], &got[..]);
         }
     }
 
