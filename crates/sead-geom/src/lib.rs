@@ -86,7 +86,7 @@ pub use field::{BVH_MIN_THREATS, ThreatField, ThreatHit};
 pub use point::{Point2, Pose2, Vec2};
 pub use primitive::{Aabb, Arc, Primitive, Segment};
 pub use spec::ThreatSpec;
-pub use threat::{Threat, ThreatKind};
+pub use threat::{BoundingCircle, Threat, ThreatKind};
 
 /// Sub-arc length at which the certified subdivision of arcs against triangles, polygons
 /// and ellipses stops, metres: arc exposure is exact to within this per boundary

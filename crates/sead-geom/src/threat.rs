@@ -68,6 +68,95 @@ pub struct Threat {
     margin_m: f64,
     shape: Shape,
     aabb: Aabb,
+    circle: BoundingCircle,
+}
+
+/// A closed disc that contains a threat's inflated region: a cheap, conservative
+/// prefilter in front of the exact queries (see [`Threat::bounding_circle`]).
+///
+/// If the disc does not contain a point (or meet a segment), the threat does not contain it
+/// (or intersect it); the converse does not hold, so a "yes" still needs the exact query.
+///
+/// ```
+/// use sead_geom::{Point2, Segment, Threat, ThreatSpec};
+/// let spec = ThreatSpec::Triangle { center_m: [0.0, 0.0], side_m: 3f64.sqrt(), azimuth_rad: 0.0 };
+/// let threat = Threat::from_spec_with_margin(&spec, 0.5)?;
+/// let circle = threat.bounding_circle();
+/// // Circumradius 1 m plus the 0.5 m margin, plus a rounding slack.
+/// assert!(circle.radius_m >= 1.5 && circle.radius_m < 1.5 + 1e-8);
+/// let far = Segment::new(Point2::new(-5.0, 2.0), Point2::new(5.0, 2.0));
+/// assert!(!circle.meets_segment(&far));
+/// # Ok::<(), sead_geom::GeomError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundingCircle {
+    /// Centre, world frame, metres.
+    pub center: Point2,
+    /// Radius, metres: margin and rounding slack included.
+    pub radius_m: f64,
+}
+
+impl BoundingCircle {
+    /// The disc around `center` of exact radius `exact_radius_m`, grown by a slack of
+    /// `1e-9` relative plus `1e-9` m so that rounding in the radius, in the shape's own
+    /// numbers (a triangle's vertices are computed, not given) and in a caller's distance
+    /// test never leaves a point of the region outside. Rounding in a difference of
+    /// coordinates of magnitude `X` metres is about `2.2e-16 X`: the absolute slack alone
+    /// covers it up to `X` of several thousand kilometres.
+    fn with_slack(center: Point2, exact_radius_m: f64) -> Self {
+        Self {
+            center,
+            radius_m: exact_radius_m * (1.0 + 1e-9) + 1e-9,
+        }
+    }
+
+    /// The closed disc contains `p` (a NaN coordinate counts as contained, leaving the
+    /// decision to the exact query).
+    #[inline]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes the conservative branch.
+    pub fn contains(&self, p: Point2) -> bool {
+        !((p - self.center).length_squared() > self.radius_m * self.radius_m)
+    }
+
+    /// The closed segment meets the closed disc (a segment with a NaN or infinite end counts
+    /// as meeting, leaving the decision to the exact query).
+    ///
+    /// A box test first (most segments of a field are far from most threats), then the
+    /// distance from the centre to the segment, without a division: with `ab` the segment
+    /// and `ac` the centre seen from its start, the closest point is an end unless
+    /// `0 < ac . ab < |ab|^2`, and then the squared distance is `(ab x ac)^2 / |ab|^2`.
+    /// Its rounding error is about `4.4e-16 |ac|` metres, far below the radius's slack.
+    /// In a loop over circles the compiler hoists everything that depends on the segment
+    /// only.
+    #[inline]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes the conservative branch.
+    pub fn meets_segment(&self, seg: &Segment) -> bool {
+        let (a, b) = (seg.start, seg.end);
+        if !(a.is_finite() && b.is_finite()) {
+            return true;
+        }
+        let (c, r) = (self.center, self.radius_m);
+        if c.x + r < a.x.min(b.x)
+            || c.x - r > a.x.max(b.x)
+            || c.y + r < a.y.min(b.y)
+            || c.y - r > a.y.max(b.y)
+        {
+            return false;
+        }
+        let ab = b - a;
+        let ac = c - a;
+        let r2 = r * r;
+        let along = ac.dot(ab);
+        if !(along > 0.0) {
+            return !(ac.length_squared() > r2);
+        }
+        let len2 = ab.length_squared();
+        if !(along < len2) {
+            return !((c - b).length_squared() > r2);
+        }
+        let cross = ab.cross(ac);
+        !(cross * cross > r2 * len2)
+    }
 }
 
 /// The runtime shapes (margin folded in).
@@ -195,7 +284,7 @@ impl Threat {
 
     fn build(spec: ThreatSpec, margin_m: f64) -> Result<Self, GeomError> {
         let margin_m = check_margin(margin_m)?;
-        let (shape, aabb) = match &spec {
+        let (shape, aabb, circle) = match &spec {
             ThreatSpec::Circle { center_m, radius_m } => {
                 let c = point("center_m", *center_m)?;
                 let r = positive("radius_m", *radius_m)? + margin_m;
@@ -203,6 +292,7 @@ impl Threat {
                 (
                     Shape::Circle(Circle::new(c, r)),
                     Aabb::from_center_half_extents(c, r, r),
+                    BoundingCircle::with_slack(c, r),
                 )
             }
             ThreatSpec::Triangle {
@@ -216,7 +306,9 @@ impl Threat {
                 let verts = triangle_vertices(c, side, az);
                 let tri = Triangle::new(verts, margin_m);
                 let aabb = bounds_of(tri.vertices()).inflated(margin_m);
-                (Shape::Triangle(tri), aabb)
+                // The circumcircle: every vertex is one circumradius from the centre.
+                let circle = BoundingCircle::with_slack(c, side / 3f64.sqrt() + margin_m);
+                (Shape::Triangle(tri), aabb, circle)
             }
             ThreatSpec::Ellipse {
                 center_m,
@@ -234,12 +326,21 @@ impl Threat {
                 let az = finite("azimuth_rad", *azimuth_rad)?;
                 let e = Ellipse::new(c, az, a, b, margin_m);
                 let (hx, hy) = e.half_extents();
-                (Shape::Ellipse(e), Aabb::from_center_half_extents(c, hx, hy))
+                // The semi-major axis is the farthest any point of the ellipse gets.
+                let circle = BoundingCircle::with_slack(c, a + margin_m);
+                (
+                    Shape::Ellipse(e),
+                    Aabb::from_center_half_extents(c, hx, hy),
+                    circle,
+                )
             }
             ThreatSpec::Polygon { vertices_m } => {
                 let verts = convex_ccw(vertices_m)?;
-                let aabb = bounds_of(&verts).inflated(margin_m);
-                (Shape::Polygon(Polygon::new(verts, margin_m)), aabb)
+                let base = bounds_of(&verts);
+                let (center, radius_m) = vertex_circle(&verts, base);
+                let circle = BoundingCircle::with_slack(center, radius_m + margin_m);
+                let aabb = base.inflated(margin_m);
+                (Shape::Polygon(Polygon::new(verts, margin_m)), aabb, circle)
             }
         };
         Ok(Self {
@@ -247,6 +348,7 @@ impl Threat {
             margin_m,
             shape,
             aabb,
+            circle,
         })
     }
 
@@ -281,6 +383,19 @@ impl Threat {
     /// Bounding box of the inflated region (exact for circles, ellipses and polygons).
     pub fn aabb(&self) -> Aabb {
         self.aabb
+    }
+
+    /// A closed disc containing the inflated region (margin included), for a cheap
+    /// prefilter in front of [`Threat::contains`] and [`Threat::intersects`]: a point or
+    /// segment that the disc misses is not in the region.
+    ///
+    /// Circles: the circle itself; triangles: the circumcircle; ellipses: the disc of the
+    /// semi-major axis; polygons: centred on the box of the vertices, out to the farthest
+    /// vertex. The margin is added to the radius, then a slack of `1e-9` relative plus
+    /// `1e-9` m that covers rounding (see [`BoundingCircle`]). Precomputed: this is a copy.
+    #[inline]
+    pub fn bounding_circle(&self) -> BoundingCircle {
+        self.circle
     }
 
     /// The vertices of a triangle or polygon threat (base shape, counter-clockwise),
@@ -421,6 +536,14 @@ impl Threat {
         };
         fix_sign(raw, self.arc_intersects(arc))
     }
+}
+
+/// The disc centred on `bounds` (the box of `verts`) out to the farthest vertex: it
+/// contains the convex hull of the vertices. Centre and exact radius, metres.
+fn vertex_circle(verts: &[Point2], bounds: Aabb) -> (Point2, f64) {
+    let center = bounds.min + bounds.size() * 0.5;
+    let radius_m = verts.iter().map(|v| v.distance(center)).fold(0.0, f64::max);
+    (center, radius_m)
 }
 
 fn bounds_of(points: &[Point2]) -> Aabb {

@@ -2,7 +2,7 @@
 
 use rand::Rng;
 use sead_dubins::DubinsPath;
-use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, Threat, ThreatField, ThreatSpec};
+use sead_geom::{Aabb, BoundingCircle, Point2, Pose2, Primitive, Segment, Threat, ThreatField};
 use sead_swarm::{Problem, SwarmRng};
 use serde::{Deserialize, Serialize};
 
@@ -79,34 +79,9 @@ pub struct WaypointProblem<'f> {
     objective: PathObjective,
     turn_radius_m: f64,
     init_attempts: usize,
-    /// Bounding circle (centre, radius + slack) of every threat, for a cheap segment
-    /// prefilter that never changes a count.
-    circles: Vec<(Point2, f64)>,
-}
-
-/// A circle containing the (inflated) threat region: centre and radius, metres, with a
-/// relative slack of 1e-9 so that rounding can never drop a hit.
-fn bounding_circle(t: &Threat) -> (Point2, f64) {
-    let m = t.margin_m();
-    let (c, r) = match t.spec() {
-        ThreatSpec::Circle { center_m, radius_m } => (Point2::from(*center_m), *radius_m),
-        ThreatSpec::Triangle {
-            center_m, side_m, ..
-        } => (Point2::from(*center_m), side_m / 3f64.sqrt()),
-        ThreatSpec::Ellipse {
-            center_m,
-            semi_minor_m,
-            axis_ratio,
-            ..
-        } => (Point2::from(*center_m), semi_minor_m * axis_ratio),
-        _ => {
-            let b = t.aabb();
-            let half = b.size() * 0.5;
-            return (b.min + half, half.length() * (1.0 + 1e-9) + 1e-9);
-        }
-    };
-    let r = r + m;
-    (c, r * (1.0 + 1e-9) + 1e-9)
+    /// [`Threat::bounding_circle`] of every threat, in field order, kept side by side for
+    /// a cache-friendly prefilter that never changes a count.
+    circles: Vec<BoundingCircle>,
 }
 
 /// Candidate points drawn per waypoint in one constructive attempt.
@@ -135,7 +110,11 @@ impl<'f> WaypointProblem<'f> {
             bounds.push([region.min.x, region.max.x]);
             bounds.push([region.min.y, region.max.y]);
         }
-        let circles = field.threats().iter().map(bounding_circle).collect();
+        let circles = field
+            .threats()
+            .iter()
+            .map(Threat::bounding_circle)
+            .collect();
         Self {
             field,
             start,
@@ -237,9 +216,9 @@ impl<'f> WaypointProblem<'f> {
     fn count_point_hits(&self, p: Point2) -> usize {
         let threats = self.field.threats();
         let mut n = 0;
-        for (k, &(c, r)) in self.circles.iter().enumerate() {
-            if (p - c).length_squared() < r * r {
-                n += usize::from(threats[k].contains(p));
+        for (threat, circle) in threats.iter().zip(&self.circles) {
+            if circle.contains(p) {
+                n += usize::from(threat.contains(p));
             }
         }
         n
@@ -249,23 +228,13 @@ impl<'f> WaypointProblem<'f> {
     /// threat whose bounding circle the segment misses skipped first (same count).
     #[inline]
     fn count_segment_hits(&self, a: Point2, b: Point2) -> usize {
-        let ab = b - a;
-        let len2 = ab.length_squared();
-        let inv_len2 = if len2 > 0.0 { 1.0 / len2 } else { 0.0 };
-        let (lo_x, hi_x) = (a.x.min(b.x), a.x.max(b.x));
-        let (lo_y, hi_y) = (a.y.min(b.y), a.y.max(b.y));
-        let seg = Primitive::Segment(Segment::new(a, b));
+        let seg = Segment::new(a, b);
+        let prim = Primitive::Segment(seg);
         let threats = self.field.threats();
         let mut n = 0;
-        for (k, &(c, r)) in self.circles.iter().enumerate() {
-            if c.x + r < lo_x || c.x - r > hi_x || c.y + r < lo_y || c.y - r > hi_y {
-                continue;
-            }
-            let ac = c - a;
-            let t = (ac.dot(ab) * inv_len2).clamp(0.0, 1.0);
-            let d = ac - ab * t;
-            if d.length_squared() <= r * r {
-                n += usize::from(threats[k].intersects(&seg));
+        for (threat, circle) in threats.iter().zip(&self.circles) {
+            if circle.meets_segment(&seg) {
+                n += usize::from(threat.intersects(&prim));
             }
         }
         n

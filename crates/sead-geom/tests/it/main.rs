@@ -5,6 +5,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod bad_input;
+mod bounding_circle;
 mod contract;
 mod edge_cases;
 mod field;
