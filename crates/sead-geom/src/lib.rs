@@ -8,6 +8,10 @@
 //! availability tests ATPP (Sec. 4.1, points) and ATPS (Sec. 4.2, segments) by exact
 //! predicates, extended to arcs, safety margins, exposure lengths and clearances.
 //!
+//! Points and vectors ([`Point2`], [`Vec2`]) are newtypes over [`glam::DVec2`] that keep
+//! points and displacements apart; they convert both ways with glam (and parry2d-f64, whose
+//! vector is the same type) through `From`/`Into`.
+//!
 //! Units: metres and radians, headings counter-clockwise from +x. This crate depends on no
 //! other sead crate and knows nothing of Dubins words, swarms or schedules; parry2d-f64 is
 //! an implementation detail (the field's BVH) and never appears in its API.
@@ -80,6 +84,10 @@ mod shape;
 mod spec;
 pub mod testing;
 mod threat;
+
+/// The glam version this crate's [`Point2`] and [`Vec2`] wrap (and parry2d-f64 uses):
+/// convert with `From`/`Into` to and from [`glam::DVec2`].
+pub use glam;
 
 pub use error::GeomError;
 pub use field::{BVH_MIN_THREATS, ThreatField, ThreatHit};
