@@ -10,7 +10,8 @@
 //!   ([`DubinsPath::shortest`]) or of some ([`DubinsPath::shortest_among`]); a fast
 //!   length-only query ([`DubinsPath::shortest_length_m`]); pose at arc length, sampling,
 //!   end pose, and conversion to sead-geom [`Primitive`](sead_geom::Primitive)s (arcs with
-//!   left = positive sweep, and segments) for threat queries.
+//!   left = positive sweep, and segments) for threat queries, allocation-free through
+//!   [`DubinsPath::primitives_iter`].
 //! - [`DubinsChain`]: shortest legs through waypoints with headings from a [`HeadingRule`]
 //!   ([`PointAtNext`] is the paper's, [`Bisector`] an alternative) and a terminal heading.
 //! - [`batch`]: many pose pairs in parallel with rayon (bit-identical for any thread count).

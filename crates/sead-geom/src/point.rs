@@ -244,67 +244,77 @@ impl Pose2 {
     }
 }
 
-/// `.x` and `.y` (and glam's other read-only methods, which give glam values, not points).
-impl Deref for Point2 {
-    type Target = DVec2;
-    #[inline]
-    fn deref(&self) -> &DVec2 {
-        &self.0
-    }
+/// The glue shared by the two newtypes: `Deref`/`DerefMut` to the `DVec2` (for `.x`/`.y`),
+/// `From` both ways, `Debug` and serde as the former plain struct `$name { x, y }`.
+macro_rules! dvec2_newtype {
+    ($t:ident, $repr:ident, $name:literal) => {
+        /// `.x` and `.y` (and glam's other methods, which give glam values).
+        impl Deref for $t {
+            type Target = DVec2;
+            #[inline]
+            fn deref(&self) -> &DVec2 {
+                &self.0
+            }
+        }
+
+        /// Writing `.x` and `.y`.
+        impl DerefMut for $t {
+            #[inline]
+            fn deref_mut(&mut self) -> &mut DVec2 {
+                &mut self.0
+            }
+        }
+
+        impl From<DVec2> for $t {
+            #[inline]
+            fn from(v: DVec2) -> Self {
+                Self(v)
+            }
+        }
+
+        impl From<$t> for DVec2 {
+            #[inline]
+            fn from(v: $t) -> Self {
+                v.0
+            }
+        }
+
+        /// As the plain struct it used to be: `Name { x: 3.0, y: 4.0 }`.
+        impl fmt::Debug for $t {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.debug_struct($name)
+                    .field("x", &self.0.x)
+                    .field("y", &self.0.y)
+                    .finish()
+            }
+        }
+
+        /// The serde form: the struct `{ x, y }` under the type's name, exactly what
+        /// `#[derive(Serialize, Deserialize)]` on the former plain struct produced in every
+        /// format (in JSON a map `{"x": .., "y": ..}`; a sequence `[x, y]` also reads).
+        #[derive(Serialize, Deserialize)]
+        #[serde(rename = $name)]
+        struct $repr {
+            x: f64,
+            y: f64,
+        }
+
+        impl From<$repr> for $t {
+            fn from(r: $repr) -> Self {
+                Self(DVec2::new(r.x, r.y))
+            }
+        }
+
+        impl From<$t> for $repr {
+            fn from(v: $t) -> Self {
+                $repr { x: v.0.x, y: v.0.y }
+            }
+        }
+    };
 }
 
-/// Writing `.x` and `.y`.
-impl DerefMut for Point2 {
-    #[inline]
-    fn deref_mut(&mut self) -> &mut DVec2 {
-        &mut self.0
-    }
-}
-
-/// `.x` and `.y` (and glam's other read-only methods).
-impl Deref for Vec2 {
-    type Target = DVec2;
-    #[inline]
-    fn deref(&self) -> &DVec2 {
-        &self.0
-    }
-}
-
-/// Writing `.x` and `.y`.
-impl DerefMut for Vec2 {
-    #[inline]
-    fn deref_mut(&mut self) -> &mut DVec2 {
-        &mut self.0
-    }
-}
-
-impl From<DVec2> for Point2 {
-    #[inline]
-    fn from(v: DVec2) -> Self {
-        Self(v)
-    }
-}
-
-impl From<Point2> for DVec2 {
-    #[inline]
-    fn from(p: Point2) -> Self {
-        p.0
-    }
-}
-
-impl From<DVec2> for Vec2 {
-    #[inline]
-    fn from(v: DVec2) -> Self {
-        Self(v)
-    }
-}
-
-impl From<Vec2> for DVec2 {
-    #[inline]
-    fn from(v: Vec2) -> Self {
-        v.0
-    }
-}
+dvec2_newtype!(Point2, PointRepr, "Point2");
+dvec2_newtype!(Vec2, VecRepr, "Vec2");
 
 impl From<[f64; 2]> for Point2 {
     #[inline]
@@ -320,105 +330,37 @@ impl From<(f64, f64)> for Point2 {
     }
 }
 
-/// As the plain struct it used to be: `Point2 { x: 3.0, y: 4.0 }`.
-impl fmt::Debug for Point2 {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Point2")
-            .field("x", &self.0.x)
-            .field("y", &self.0.y)
-            .finish()
-    }
+/// `impl $op<$rhs> for $lhs` with output `$out`, one glam operation on the inner vectors
+/// (`.0`; a bare `f64` is passed as is).
+macro_rules! glam_op {
+    ($op:ident, $f:ident, $lhs:ty, $rhs:ty => $out:ident, $l:ident, $r:ident, $e:expr) => {
+        impl $op<$rhs> for $lhs {
+            type Output = $out;
+            #[inline]
+            fn $f(self, rhs: $rhs) -> $out {
+                let ($l, $r) = (self, rhs);
+                $out($e)
+            }
+        }
+    };
 }
 
-/// As the plain struct it used to be: `Vec2 { x: 3.0, y: 4.0 }`.
-impl fmt::Debug for Vec2 {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Vec2")
-            .field("x", &self.0.x)
-            .field("y", &self.0.y)
-            .finish()
-    }
-}
+// The affine rules: vectors add, subtract, negate and scale; points differ by a vector and
+// move by one.
+glam_op!(Add, add, Vec2, Vec2 => Vec2, a, b, a.0 + b.0);
+glam_op!(Sub, sub, Vec2, Vec2 => Vec2, a, b, a.0 - b.0);
+glam_op!(Mul, mul, Vec2, f64 => Vec2, v, k, v.0 * k);
+glam_op!(Mul, mul, f64, Vec2 => Vec2, k, v, k * v.0);
+glam_op!(Div, div, Vec2, f64 => Vec2, v, k, v.0 / k);
+glam_op!(Sub, sub, Point2, Point2 => Vec2, p, q, p.0 - q.0);
+glam_op!(Add, add, Point2, Vec2 => Point2, p, v, p.0 + v.0);
+glam_op!(Sub, sub, Point2, Vec2 => Point2, p, v, p.0 - v.0);
 
-/// The serde form of [`Point2`]: the struct `Point2 { x, y }`, exactly what
-/// `#[derive(Serialize, Deserialize)]` on the former plain struct produced (in every format:
-/// a map `{"x": .., "y": ..}` in JSON, which also reads a sequence `[x, y]`).
-#[derive(Serialize, Deserialize)]
-#[serde(rename = "Point2")]
-struct PointRepr {
-    x: f64,
-    y: f64,
-}
-
-/// The serde form of [`Vec2`], as [`PointRepr`] under the name `Vec2`.
-#[derive(Serialize, Deserialize)]
-#[serde(rename = "Vec2")]
-struct VecRepr {
-    x: f64,
-    y: f64,
-}
-
-impl From<PointRepr> for Point2 {
-    fn from(r: PointRepr) -> Self {
-        Point2::new(r.x, r.y)
-    }
-}
-
-impl From<Point2> for PointRepr {
-    fn from(p: Point2) -> Self {
-        PointRepr { x: p.0.x, y: p.0.y }
-    }
-}
-
-impl From<VecRepr> for Vec2 {
-    fn from(r: VecRepr) -> Self {
-        Vec2::new(r.x, r.y)
-    }
-}
-
-impl From<Vec2> for VecRepr {
-    fn from(v: Vec2) -> Self {
-        VecRepr { x: v.0.x, y: v.0.y }
-    }
-}
-
-impl Mul<f64> for Vec2 {
+impl Neg for Vec2 {
     type Output = Vec2;
     #[inline]
-    fn mul(self, k: f64) -> Vec2 {
-        Self(self.0 * k)
-    }
-}
-
-impl Div<f64> for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn div(self, k: f64) -> Vec2 {
-        Self(self.0 / k)
-    }
-}
-
-impl Mul<Vec2> for f64 {
-    type Output = Vec2;
-    #[inline]
-    fn mul(self, v: Vec2) -> Vec2 {
-        Vec2(self * v.0)
-    }
-}
-
-impl Add for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn add(self, o: Vec2) -> Vec2 {
-        Self(self.0 + o.0)
-    }
-}
-
-impl Sub for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn sub(self, o: Vec2) -> Vec2 {
-        Self(self.0 - o.0)
+    fn neg(self) -> Vec2 {
+        Self(-self.0)
     }
 }
 
@@ -433,38 +375,6 @@ impl SubAssign for Vec2 {
     #[inline]
     fn sub_assign(&mut self, o: Vec2) {
         self.0 -= o.0;
-    }
-}
-
-impl Neg for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn neg(self) -> Vec2 {
-        Self(-self.0)
-    }
-}
-
-impl Sub for Point2 {
-    type Output = Vec2;
-    #[inline]
-    fn sub(self, o: Point2) -> Vec2 {
-        Vec2(self.0 - o.0)
-    }
-}
-
-impl Add<Vec2> for Point2 {
-    type Output = Point2;
-    #[inline]
-    fn add(self, v: Vec2) -> Point2 {
-        Self(self.0 + v.0)
-    }
-}
-
-impl Sub<Vec2> for Point2 {
-    type Output = Point2;
-    #[inline]
-    fn sub(self, v: Vec2) -> Point2 {
-        Self(self.0 - v.0)
     }
 }
 
