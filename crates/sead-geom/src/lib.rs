@@ -8,6 +8,10 @@
 //! availability tests ATPP (Sec. 4.1, points) and ATPS (Sec. 4.2, segments) by exact
 //! predicates, extended to arcs, safety margins, exposure lengths and clearances.
 //!
+//! Points and vectors ([`Point2`], [`Vec2`]) are newtypes over [`glam::DVec2`] that keep
+//! points and displacements apart; they convert both ways with glam (and parry2d-f64, whose
+//! vector is the same type) through `From`/`Into`.
+//!
 //! Units: metres and radians, headings counter-clockwise from +x. This crate depends on no
 //! other sead crate and knows nothing of Dubins words, swarms or schedules; parry2d-f64 is
 //! an implementation detail (the field's BVH) and never appears in its API.
@@ -81,12 +85,16 @@ mod spec;
 pub mod testing;
 mod threat;
 
+/// The glam version this crate's [`Point2`] and [`Vec2`] wrap (and parry2d-f64 uses):
+/// convert with `From`/`Into` to and from [`glam::DVec2`].
+pub use glam;
+
 pub use error::GeomError;
 pub use field::{BVH_MIN_THREATS, ThreatField, ThreatHit};
 pub use point::{Point2, Pose2, Vec2};
 pub use primitive::{Aabb, Arc, Primitive, Segment};
 pub use spec::ThreatSpec;
-pub use threat::{Threat, ThreatKind};
+pub use threat::{BoundingCircle, Threat, ThreatKind};
 
 /// Sub-arc length at which the certified subdivision of arcs against triangles, polygons
 /// and ellipses stops, metres: arc exposure is exact to within this per boundary
