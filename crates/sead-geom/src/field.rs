@@ -87,7 +87,7 @@ impl ThreatField {
     ///
     /// # Errors
     /// The first spec that fails [`Threat::from_spec`], or a bad margin
-    /// ([`GeomError::NegativeMargin`], [`GeomError::NotFinite`]).
+    /// ([`GeomError::Negative`], [`GeomError::NotFinite`]).
     pub fn from_specs(specs: &[ThreatSpec], margin_m: f64) -> Result<Self, GeomError> {
         let threats = specs
             .iter()
@@ -109,7 +109,7 @@ impl ThreatField {
     /// The same field with every threat's margin set to `margin_m`.
     ///
     /// # Errors
-    /// [`GeomError::NegativeMargin`] or [`GeomError::NotFinite`].
+    /// [`GeomError::Negative`] or [`GeomError::NotFinite`].
     pub fn with_margin(&self, margin_m: f64) -> Result<Self, GeomError> {
         let specs: Vec<ThreatSpec> = self.threats.iter().map(|t| t.spec().clone()).collect();
         Self::from_specs(&specs, margin_m)

@@ -2,12 +2,18 @@
 //!
 //! Dubins paths, loiter circles and detours are all sequences of these, and the threat
 //! queries of this crate are exact for both kinds.
+//!
+//! The plain constructors ([`Segment::new`], [`Arc::new`]) do not check their numbers (they
+//! are `const` and used in hot loops); [`Segment::try_new`] and [`Arc::try_new`] do. A
+//! primitive that is not valid ([`Primitive::is_valid`]: a NaN or infinite number, or a
+//! negative arc radius) is not a piece of path: every threat query propagates it as NaN
+//! (clearance and exposure NaN, `intersects` false).
 
 use core::f64::consts::FRAC_PI_2;
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Point2, Pose2, Vec2};
+use crate::{GeomError, Point2, Pose2, Vec2};
 
 /// A straight line segment from `start` to `end`, metres.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -60,6 +66,33 @@ impl Segment {
         Self { start, end }
     }
 
+    /// The segment from `start` to `end`, checked.
+    ///
+    /// # Errors
+    /// [`GeomError::NotFinite`] (field `start` or `end`) for a NaN or infinite coordinate.
+    pub fn try_new(start: Point2, end: Point2) -> Result<Self, GeomError> {
+        let seg = Self::new(start, end);
+        for (field, p) in [("start", start), ("end", end)] {
+            crate::threat::point(field, [p.x, p.y])?;
+        }
+        Ok(seg)
+    }
+
+    /// Every coordinate is finite.
+    #[inline]
+    pub fn is_valid(&self) -> bool {
+        self.start.x.is_finite()
+            & self.start.y.is_finite()
+            & self.end.x.is_finite()
+            & self.end.y.is_finite()
+    }
+
+    /// The same points flown from `end` to `start`.
+    #[inline]
+    pub const fn reversed(&self) -> Self {
+        Self::new(self.end, self.start)
+    }
+
     /// Length, metres.
     #[inline]
     pub fn length_m(&self) -> f64 {
@@ -109,6 +142,53 @@ impl Arc {
             start_angle_rad,
             sweep_rad,
         }
+    }
+
+    /// An arc from its circle and angles, checked.
+    ///
+    /// # Errors
+    /// [`GeomError::NotFinite`] (field `center`, `radius_m`, `start_angle_rad` or
+    /// `sweep_rad`) for a NaN or infinite number, [`GeomError::Negative`] (field
+    /// `radius_m`) for a negative radius. A zero radius is accepted (the arc is a point).
+    pub fn try_new(
+        center: Point2,
+        radius_m: f64,
+        start_angle_rad: f64,
+        sweep_rad: f64,
+    ) -> Result<Self, GeomError> {
+        crate::threat::point("center", [center.x, center.y])?;
+        crate::threat::finite("radius_m", radius_m)?;
+        crate::threat::finite("start_angle_rad", start_angle_rad)?;
+        crate::threat::finite("sweep_rad", sweep_rad)?;
+        if radius_m < 0.0 {
+            return Err(GeomError::Negative {
+                field: "radius_m",
+                value_m: radius_m,
+            });
+        }
+        Ok(Self::new(center, radius_m, start_angle_rad, sweep_rad))
+    }
+
+    /// Every number is finite and the radius is zero or positive.
+    #[inline]
+    pub fn is_valid(&self) -> bool {
+        self.center.x.is_finite()
+            & self.center.y.is_finite()
+            & self.start_angle_rad.is_finite()
+            & self.sweep_rad.is_finite()
+            & (self.radius_m >= 0.0)
+            & (self.radius_m < f64::INFINITY)
+    }
+
+    /// The same points flown the other way: from the end angle back by `-sweep_rad`.
+    #[inline]
+    pub fn reversed(&self) -> Self {
+        Self::new(
+            self.center,
+            self.radius_m,
+            self.start_angle_rad + self.sweep_rad,
+            -self.sweep_rad,
+        )
     }
 
     /// The arc flown from `start` turning left (`left = true`, counter-clockwise) or right
@@ -230,6 +310,24 @@ impl Arc {
 }
 
 impl Primitive {
+    /// The numbers describe a piece of path: finite, and for an arc a radius `>= 0`.
+    #[inline]
+    pub fn is_valid(&self) -> bool {
+        match self {
+            Primitive::Segment(s) => s.is_valid(),
+            Primitive::Arc(a) => a.is_valid(),
+        }
+    }
+
+    /// The same points flown the other way.
+    #[inline]
+    pub fn reversed(&self) -> Self {
+        match self {
+            Primitive::Segment(s) => Primitive::Segment(s.reversed()),
+            Primitive::Arc(a) => Primitive::Arc(a.reversed()),
+        }
+    }
+
     /// Length, metres.
     #[inline]
     pub fn length_m(&self) -> f64 {

@@ -18,8 +18,8 @@ use core::f64::consts::TAU;
 use crate::shape::arcs::{self, ArcGeom};
 use crate::shape::circle::Circle;
 use crate::shape::ellipse::Ellipse;
-use crate::shape::fix_sign;
 use crate::shape::polygon::{Polygon, Triangle};
+use crate::shape::{canonical, fix_exposure, fix_sign, poly_arc};
 use crate::{Aabb, Arc, GeomError, Point2, Primitive, Segment, ThreatSpec, Vec2};
 
 /// Which shape a threat has.
@@ -79,33 +79,40 @@ enum Shape {
     Polygon(Polygon),
 }
 
-fn finite(what: &'static str, value: f64) -> Result<f64, GeomError> {
+pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64, GeomError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(GeomError::NotFinite { what, value })
+        Err(GeomError::NotFinite {
+            field,
+            index: None,
+            value,
+        })
     }
 }
 
-fn positive(what: &'static str, value_m: f64) -> Result<f64, GeomError> {
-    finite(what, value_m)?;
+fn positive(field: &'static str, value_m: f64) -> Result<f64, GeomError> {
+    finite(field, value_m)?;
     if value_m > 0.0 {
         Ok(value_m)
     } else {
-        Err(GeomError::NotPositive { what, value_m })
+        Err(GeomError::NotPositive { field, value_m })
     }
 }
 
-fn point(what: &'static str, p: [f64; 2]) -> Result<Point2, GeomError> {
-    finite(what, p[0])?;
-    finite(what, p[1])?;
+pub(crate) fn point(field: &'static str, p: [f64; 2]) -> Result<Point2, GeomError> {
+    finite(field, p[0])?;
+    finite(field, p[1])?;
     Ok(Point2::new(p[0], p[1]))
 }
 
 fn check_margin(margin_m: f64) -> Result<f64, GeomError> {
     finite("margin_m", margin_m)?;
     if margin_m < 0.0 {
-        Err(GeomError::NegativeMargin { margin_m })
+        Err(GeomError::Negative {
+            field: "margin_m",
+            value_m: margin_m,
+        })
     } else {
         // Normalise -0.0.
         Ok(margin_m + 0.0)
@@ -123,7 +130,15 @@ fn convex_ccw(vertices_m: &[[f64; 2]]) -> Result<Vec<Point2>, GeomError> {
     }
     let verts = vertices_m
         .iter()
-        .map(|v| point("polygon vertex", *v))
+        .enumerate()
+        .map(|(index, v)| match point("vertices_m", *v) {
+            Err(GeomError::NotFinite { field, value, .. }) => Err(GeomError::NotFinite {
+                field,
+                index: Some(index),
+                value,
+            }),
+            other => other,
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let mut sign = 0.0;
     let mut turning = 0.0;
@@ -187,7 +202,7 @@ impl Threat {
     /// Checks `spec` and builds the runtime shape inflated by `margin_m` metres.
     ///
     /// # Errors
-    /// As [`Threat::from_spec`], plus [`GeomError::NegativeMargin`] or
+    /// As [`Threat::from_spec`], plus [`GeomError::Negative`] or
     /// [`GeomError::NotFinite`] for the margin.
     pub fn from_spec_with_margin(spec: &ThreatSpec, margin_m: f64) -> Result<Self, GeomError> {
         Self::build(spec.clone(), check_margin(margin_m)?)
@@ -199,7 +214,7 @@ impl Threat {
             ThreatSpec::Circle { center_m, radius_m } => {
                 let c = point("center_m", *center_m)?;
                 let r = positive("radius_m", *radius_m)? + margin_m;
-                finite("radius_m + margin_m", r)?;
+                finite("radius_m", r)?;
                 (
                     Shape::Circle(Circle::new(c, r)),
                     Aabb::from_center_half_extents(c, r, r),
@@ -230,7 +245,7 @@ impl Threat {
                 if sigma <= 1.0 {
                     return Err(GeomError::AxisRatioNotAboveOne { sigma });
                 }
-                let a = finite("semi-major axis (axis_ratio * semi_minor_m)", sigma * b)?;
+                let a = finite("axis_ratio", sigma * b)?;
                 let az = finite("azimuth_rad", *azimuth_rad)?;
                 let e = Ellipse::new(c, az, a, b, margin_m);
                 let (hx, hy) = e.half_extents();
@@ -253,7 +268,7 @@ impl Threat {
     /// This threat inflated by `margin_m` metres (replacing any earlier margin).
     ///
     /// # Errors
-    /// [`GeomError::NegativeMargin`] or [`GeomError::NotFinite`].
+    /// [`GeomError::Negative`] or [`GeomError::NotFinite`] (field `margin_m`).
     pub fn with_margin(&self, margin_m: f64) -> Result<Self, GeomError> {
         Self::build(self.spec.clone(), check_margin(margin_m)?)
     }
@@ -294,9 +309,12 @@ impl Threat {
     }
 
     /// Signed clearance of `p`: distance to the region's boundary, metres, negative inside
-    /// (zero or positive on the boundary and outside).
+    /// (zero or positive on the boundary and outside; NaN for a non-finite point).
     #[inline]
     pub fn clearance_m(&self, p: Point2) -> f64 {
+        if !(p.x.is_finite() & p.y.is_finite()) {
+            return f64::NAN;
+        }
         match &self.shape {
             Shape::Circle(c) => c.clearance(p),
             Shape::Triangle(t) => t.view().clearance(p),
@@ -305,9 +323,13 @@ impl Threat {
         }
     }
 
-    /// `p` lies inside the open region (ATPP, paper Sec. 4.1, with exact predicates).
+    /// `p` lies inside the open region (ATPP, paper Sec. 4.1, with exact predicates);
+    /// false for a non-finite point.
     #[inline]
     pub fn contains(&self, p: Point2) -> bool {
+        if !(p.x.is_finite() & p.y.is_finite()) {
+            return false;
+        }
         match &self.shape {
             Shape::Circle(c) => c.contains(p),
             Shape::Triangle(t) => t.view().contains(p),
@@ -317,7 +339,8 @@ impl Threat {
     }
 
     /// `prim` has a point inside the open region (ATPS, paper Sec. 4.2, for segments; also
-    /// arcs). A zero-length primitive intersects when its point is inside.
+    /// arcs). A zero-length primitive intersects when its point is inside; an invalid
+    /// primitive ([`Primitive::is_valid`]) never does.
     #[inline(always)]
     pub fn intersects(&self, prim: &Primitive) -> bool {
         match prim {
@@ -326,7 +349,9 @@ impl Threat {
         }
     }
 
-    /// Length of `prim` inside the region, metres (0 for a zero-length primitive).
+    /// Length of `prim` inside the region, metres: positive exactly when `prim` has a
+    /// positive length and [`Threat::intersects`]; 0 for a zero-length primitive, NaN for
+    /// an invalid one.
     #[inline]
     pub fn exposure_m(&self, prim: &Primitive) -> f64 {
         match prim {
@@ -335,8 +360,9 @@ impl Threat {
         }
     }
 
-    /// Minimum signed clearance along `prim`, metres (negative when it enters: minus the
-    /// depth of its deepest point).
+    /// Minimum signed clearance along `prim`, metres (negative exactly when it
+    /// [`Threat::intersects`]: minus the depth of its deepest point; NaN for an invalid
+    /// primitive).
     #[inline]
     pub fn primitive_clearance_m(&self, prim: &Primitive) -> f64 {
         match prim {
@@ -348,6 +374,12 @@ impl Threat {
     /// The closed segment has a point inside the open region.
     #[inline(always)]
     pub fn segment_intersects(&self, seg: &Segment) -> bool {
+        seg.is_valid() && self.segment_hits(&canonical(seg))
+    }
+
+    /// [`Threat::segment_intersects`] of a valid segment in canonical order.
+    #[inline(always)]
+    fn segment_hits(&self, seg: &Segment) -> bool {
         match &self.shape {
             Shape::Circle(c) => c.segment_intersects(seg),
             Shape::Triangle(t) => t.segment_intersects(seg),
@@ -358,66 +390,86 @@ impl Threat {
 
     /// Length of the segment inside the region, metres.
     pub fn segment_exposure_m(&self, seg: &Segment) -> f64 {
-        match &self.shape {
-            Shape::Circle(c) => c.segment_exposure(seg),
-            Shape::Triangle(t) => t.view().segment_exposure(seg),
-            Shape::Ellipse(e) => e.segment_exposure(seg),
-            Shape::Polygon(g) => g.view().segment_exposure(seg),
+        if !seg.is_valid() {
+            return f64::NAN;
         }
+        let seg = canonical(seg);
+        let len = seg.length_m();
+        if len <= 0.0 || !self.segment_hits(&seg) {
+            return 0.0;
+        }
+        let raw = match &self.shape {
+            Shape::Circle(c) => c.segment_exposure(&seg),
+            Shape::Triangle(t) => t.view().segment_exposure(&seg),
+            Shape::Ellipse(e) => e.segment_exposure(&seg),
+            Shape::Polygon(g) => g.view().segment_exposure(&seg),
+        };
+        fix_exposure(raw, true, len)
     }
 
     /// Minimum signed clearance along the segment, metres.
     pub fn segment_clearance_m(&self, seg: &Segment) -> f64 {
+        if !seg.is_valid() {
+            return f64::NAN;
+        }
+        let seg = canonical(seg);
         match &self.shape {
-            Shape::Circle(c) => c.segment_clearance(seg),
-            Shape::Triangle(t) => t.view().segment_clearance(seg),
-            Shape::Ellipse(e) => e.segment_clearance(seg),
-            Shape::Polygon(g) => g.view().segment_clearance(seg),
+            Shape::Circle(c) => c.segment_clearance(&seg),
+            Shape::Triangle(t) => t.view().segment_clearance(&seg),
+            Shape::Ellipse(e) => e.segment_clearance(&seg),
+            Shape::Polygon(g) => g.view().segment_clearance(&seg),
         }
     }
 
     /// The arc has a point inside the open region.
     pub fn arc_intersects(&self, arc: &Arc) -> bool {
-        if let Shape::Circle(c) = &self.shape {
-            return c.arc_intersects(arc);
-        }
-        if !arc.aabb().intersects(&self.aabb) {
+        if !arc.is_valid() {
             return false;
         }
-        let g = ArcGeom::new(arc);
+        if arc.length_m() <= 0.0 {
+            return self.contains(arc.start_point());
+        }
         match &self.shape {
             Shape::Circle(c) => c.arc_intersects(arc),
-            Shape::Triangle(t) => arcs::intersects(&t.view(), &g),
-            Shape::Ellipse(e) => arcs::intersects(e, &g),
-            Shape::Polygon(p) => arcs::intersects(&p.view(), &g),
+            _ if !arc.aabb().intersects(&self.aabb) => false,
+            Shape::Triangle(t) => poly_arc::intersects(&t.view(), arc),
+            Shape::Polygon(p) => poly_arc::intersects(&p.view(), arc),
+            Shape::Ellipse(e) => arcs::intersects(e, &ArcGeom::new(arc)),
         }
     }
 
     /// Length of the arc inside the region, metres.
     pub fn arc_exposure_m(&self, arc: &Arc) -> f64 {
-        if let Shape::Circle(c) = &self.shape {
-            return c.arc_exposure(arc);
+        if !arc.is_valid() {
+            return f64::NAN;
         }
-        if !arc.aabb().intersects(&self.aabb) {
+        let len = arc.length_m();
+        if len <= 0.0 {
             return 0.0;
         }
-        let g = ArcGeom::new(arc);
         match &self.shape {
+            // Both closed forms decide `intersects` from the exposure itself.
             Shape::Circle(c) => c.arc_exposure(arc),
-            Shape::Triangle(t) => arcs::exposure(&t.view(), &g),
-            Shape::Ellipse(e) => arcs::exposure(e, &g),
-            Shape::Polygon(p) => arcs::exposure(&p.view(), &g),
+            _ if !arc.aabb().intersects(&self.aabb) => 0.0,
+            Shape::Triangle(t) => poly_arc::exposure(&t.view(), arc),
+            Shape::Polygon(p) => poly_arc::exposure(&p.view(), arc),
+            Shape::Ellipse(e) => {
+                let g = ArcGeom::new(arc);
+                fix_exposure(arcs::exposure(e, &g), arcs::intersects(e, &g), len)
+            }
         }
     }
 
     /// Minimum signed clearance along the arc, metres.
     pub fn arc_clearance_m(&self, arc: &Arc) -> f64 {
-        let g = ArcGeom::new(arc);
+        if !arc.is_valid() {
+            return f64::NAN;
+        }
         let raw = match &self.shape {
             Shape::Circle(c) => return c.arc_clearance(arc),
-            Shape::Triangle(t) => arcs::min_clearance(&t.view(), &g),
-            Shape::Ellipse(e) => arcs::min_clearance(e, &g),
-            Shape::Polygon(p) => arcs::min_clearance(&p.view(), &g),
+            Shape::Triangle(t) => poly_arc::min_clearance(&t.view(), arc),
+            Shape::Polygon(p) => poly_arc::min_clearance(&p.view(), arc),
+            Shape::Ellipse(e) => arcs::min_clearance(e, &ArcGeom::new(arc)),
         };
         fix_sign(raw, self.arc_intersects(arc))
     }

@@ -1,4 +1,5 @@
-//! Certified subdivision of circular arcs against a shape's signed clearance.
+//! Certified subdivision of circular arcs against a shape's signed clearance (ellipses:
+//! an arc against an ellipse has no closed form).
 //!
 //! A shape supplies, for a point at arc length `s` and a half-width `w`, the signed
 //! clearance `f(s)` (negative inside, sign agreeing with `contains`) and a lower and an
@@ -9,6 +10,11 @@
 //! split until they are [`ARC_TOL_M`] long, and such a leaf is classified by the sign at
 //! its midpoint. Exposure is thus exact to within `ARC_TOL_M` per boundary crossing, and an
 //! arc that enters a region by less than about `ARC_TOL_M` may be reported as not entering.
+//!
+//! When the sample budget or the depth cap runs out on an interval that is still
+//! undecided (pathological input only: thousands of crossings), the answer for that
+//! interval is the conservative one, never a guess from one sample: it counts as inside
+//! for `intersects` and `exposure`, and its lower bound is taken for the clearance.
 
 use crate::{Arc, Point2, Vec2};
 
@@ -19,9 +25,8 @@ pub(crate) const ARC_TOL_M: f64 = 1e-9;
 const MAX_DEPTH: u32 = 64;
 
 /// Most samples one query may take. Regular input needs a few hundred per boundary
-/// crossing; the budget only bounds the time of pathological input (a clearance that is
-/// constant over a long stretch), whose answer is then resolved to the sub-arc length
-/// reached instead of `ARC_TOL_M`.
+/// crossing; the budget only bounds the time of pathological input, whose undecided
+/// intervals then get the conservative answer (see the module docs).
 const MAX_SAMPLES: u32 = 1 << 16;
 
 /// An arc parametrised by arc length.
@@ -146,7 +151,11 @@ fn exposure_rec(
     if smp.upper < 0.0 {
         return s1 - s0;
     }
-    if !(2.0 * w > ARC_TOL_M) || depth >= MAX_DEPTH || *budget == 0 {
+    if depth >= MAX_DEPTH || *budget == 0 {
+        // Out of budget and undecided: conservatively inside.
+        return s1 - s0;
+    }
+    if !(2.0 * w > ARC_TOL_M) {
         return if smp.value < 0.0 { s1 - s0 } else { 0.0 };
     }
     exposure_rec(shape, arc, s0, mid, depth + 1, budget)
@@ -177,13 +186,12 @@ fn intersects_rec(
     if smp.value < 0.0 || smp.upper < 0.0 {
         return true;
     }
-    if smp.lower >= 0.0
-        || !(2.0 * w > ARC_TOL_M)
-        || depth >= MAX_DEPTH
-        || smp.value.is_nan()
-        || *budget == 0
-    {
+    if smp.lower >= 0.0 || !(2.0 * w > ARC_TOL_M) || smp.value.is_nan() {
         return false;
+    }
+    if depth >= MAX_DEPTH || *budget == 0 {
+        // Out of budget and undecided: conservatively inside.
+        return true;
     }
     intersects_rec(shape, arc, s0, mid, depth + 1, budget)
         || intersects_rec(shape, arc, mid, s1, depth + 1, budget)
@@ -221,12 +229,12 @@ fn min_rec(
     if smp.value < *best {
         *best = smp.value;
     }
-    if smp.lower >= *best - ARC_TOL_M
-        || !(2.0 * w > ARC_TOL_M)
-        || depth >= MAX_DEPTH
-        || smp.value.is_nan()
-        || *budget == 0
-    {
+    if smp.lower >= *best - ARC_TOL_M || !(2.0 * w > ARC_TOL_M) || smp.value.is_nan() {
+        return;
+    }
+    if depth >= MAX_DEPTH || *budget == 0 {
+        // Out of budget: the interval's lower bound, conservatively.
+        *best = best.min(smp.lower);
         return;
     }
     min_rec(shape, arc, s0, mid, depth + 1, best, budget);
@@ -237,7 +245,6 @@ fn min_rec(
 mod tests {
     use super::*;
     use crate::shape::ellipse::Ellipse;
-    use crate::shape::polygon::{Polygon, Triangle};
 
     /// Every sample's bounds hold on dense points of its interval.
     fn bounds_hold(shape: &impl ArcClearance, exact: impl Fn(Point2) -> f64, arc: &Arc) {
@@ -284,31 +291,5 @@ mod tests {
             |p| e.clearance(p),
             &Arc::new(Point2::new(0.0, -3.0), 4.5, 0.2, 5.0),
         );
-    }
-
-    #[test]
-    fn polygon_arc_bounds_hold() {
-        let verts = vec![
-            Point2::new(0.0, 0.0),
-            Point2::new(4.0, 0.0),
-            Point2::new(5.0, 3.0),
-            Point2::new(1.0, 4.0),
-        ];
-        for m in [0.0, 0.8] {
-            let p = Polygon::new(verts.clone(), m);
-            let v = p.view();
-            bounds_hold(
-                &v,
-                |q| v.clearance(q),
-                &Arc::new(Point2::new(2.0, -1.0), 3.5, 0.1, 5.5),
-            );
-            let t = Triangle::new([verts[0], verts[1], verts[2]], m);
-            let tv = t.view();
-            bounds_hold(
-                &tv,
-                |q| tv.clearance(q),
-                &Arc::new(Point2::new(2.0, 4.0), 2.5, -2.0, 4.0),
-            );
-        }
     }
 }

@@ -6,9 +6,10 @@
 pub(crate) mod arcs;
 pub(crate) mod circle;
 pub(crate) mod ellipse;
+pub(crate) mod poly_arc;
 pub(crate) mod polygon;
 
-use crate::{Point2, Vec2};
+use crate::{Point2, Segment, Vec2};
 
 /// The smallest positive normal `f64`, used as "just below zero" when a predicate and a
 /// rounded distance disagree about the sign at the boundary.
@@ -28,6 +29,33 @@ pub(crate) fn fix_sign(value: f64, inside: bool) -> f64 {
         value
     } else {
         0.0
+    }
+}
+
+/// `value` (an exposure, metres) made to agree with `intersects` for a primitive of
+/// length `length_m > 0`: zero when it does not intersect, and when it does but the
+/// computed length rounded to zero, the resolution of the length (the true exposure is
+/// below it).
+#[inline(always)]
+pub(crate) fn fix_exposure(value: f64, intersects: bool, length_m: f64) -> f64 {
+    if !intersects {
+        0.0
+    } else if value > 0.0 {
+        value
+    } else {
+        (length_m * f64::EPSILON).max(TINY)
+    }
+}
+
+/// The segment with its end points in lexicographic order, so that a segment and its
+/// reverse take the same rounding in every query.
+#[inline(always)]
+pub(crate) fn canonical(seg: &Segment) -> Segment {
+    let (s, e) = (seg.start, seg.end);
+    if (e.x < s.x) | ((e.x == s.x) & (e.y < s.y)) {
+        Segment::new(e, s)
+    } else {
+        *seg
     }
 }
 

@@ -6,13 +6,21 @@
 //! separating-axis test on the edge normals and the segment normal (margin zero), the
 //! Cyrus-Beck clip for the chord, and for a margin the hull of the chords of the polygon,
 //! its vertex discs and its edge rectangles (their union is the rounded polygon). Arcs:
-//! certified subdivision ([`super::arcs`]).
+//! closed form ([`super::poly_arc`]).
+//!
+//! Rounding band: an edge function within [`SNAP_ULPS`] units of the coordinates'
+//! magnitude of zero counts as zero (the point lies on the edge line), and so does an
+//! orientation of a vertex against a segment within its rounding error bound; so a
+//! segment along an edge, or through a vertex from outside, does not enter.
 
-use super::arcs::{ArcClearance, ArcGeom, ArcSample};
 use super::{
     clipped_unit_length, fix_sign, line_disc_chord, point_segment_closest, point_segment_dist2,
 };
 use crate::{Point2, Segment, Vec2};
+
+/// Width of the rounding band of the edge functions, in units of `f64::EPSILON` times
+/// the magnitude (1-norm) of the coordinates involved.
+pub(crate) const SNAP_ULPS: f64 = 16.0;
 
 /// A triangle with precomputed edge normals (fixed size, so the loops unroll).
 #[derive(Clone, Debug, PartialEq)]
@@ -20,7 +28,9 @@ pub(crate) struct Triangle {
     verts: [Point2; 3],
     normals: [Vec2; 3],
     offsets: [f64; 3],
+    angles: [f64; 3],
     margin_m: f64,
+    pub(crate) scale_m: f64,
 }
 
 /// A convex polygon with precomputed edge normals.
@@ -29,16 +39,52 @@ pub(crate) struct Polygon {
     verts: Vec<Point2>,
     normals: Vec<Vec2>,
     offsets: Vec<f64>,
+    angles: Vec<f64>,
     margin_m: f64,
+    pub(crate) scale_m: f64,
 }
 
-/// Counter-clockwise vertices, outward unit edge normals and edge offsets.
+/// Counter-clockwise vertices, outward unit edge normals, edge offsets and the polar
+/// angles of the normals.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct PolyView<'a> {
-    verts: &'a [Point2],
-    normals: &'a [Vec2],
-    offsets: &'a [f64],
-    margin_m: f64,
+    pub(crate) verts: &'a [Point2],
+    pub(crate) normals: &'a [Vec2],
+    pub(crate) offsets: &'a [f64],
+    pub(crate) angles: &'a [f64],
+    pub(crate) margin_m: f64,
+    /// The shape's part of the rounding band, metres.
+    pub(crate) scale_m: f64,
+}
+
+/// Largest 1-norm of a vertex, metres.
+fn scale_of(verts: &[Point2]) -> f64 {
+    verts
+        .iter()
+        .map(|v| v.x.abs() + v.y.abs())
+        .fold(0.0, f64::max)
+}
+
+/// The rounding band of an edge function at `p`, metres: [`SNAP_ULPS`] ulps of the
+/// magnitude of the shape and the point.
+#[inline(always)]
+fn band(scale_m: f64, p: Point2) -> f64 {
+    SNAP_ULPS * f64::EPSILON * (scale_m + p.x.abs() + p.y.abs())
+}
+
+/// `v` is strictly on one side of the line through `s` and `e` (+1 left, -1 right), or
+/// within the rounding band of the orientation (0). The band covers the arithmetic error
+/// and end points rounded off a vertex's line by a few ulps.
+#[inline(always)]
+fn orientation(v: Point2, s: Point2, e: Point2, scale: f64) -> (bool, bool) {
+    let a = v - s;
+    let b = v - e;
+    let c = a.cross(b);
+    let bound = SNAP_ULPS
+        * f64::EPSILON
+        * (a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs())
+        * (scale + v.x.abs() + v.y.abs());
+    (c > bound, c < -bound)
 }
 
 /// Outward normal and offset of the edge `a -> b` of a counter-clockwise polygon.
@@ -63,7 +109,9 @@ impl Triangle {
             verts,
             normals,
             offsets,
+            angles: normals.map(Vec2::angle),
             margin_m,
+            scale_m: scale_of(&verts),
         }
     }
 
@@ -73,7 +121,9 @@ impl Triangle {
             verts: &self.verts,
             normals: &self.normals,
             offsets: &self.offsets,
+            angles: &self.angles,
             margin_m: self.margin_m,
+            scale_m: self.scale_m,
         }
     }
 
@@ -81,24 +131,24 @@ impl Triangle {
         &self.verts
     }
 
-    /// Separating-axis test against the open base triangle, unrolled and branch-free.
+    /// Separating-axis test against the open base triangle, unrolled and branch-free,
+    /// with the rounding band (see the module docs).
     #[inline(always)]
     fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
         let [n0, n1, n2] = self.normals;
         let [d0, d1, d2] = self.offsets;
+        let (bs, be) = (-band(self.scale_m, s), -band(self.scale_m, e));
         let g = |n: Vec2, d: f64, p: Point2| n.x * p.x + n.y * p.y - d;
-        let sep = ((g(n0, d0, s) >= 0.0) & (g(n0, d0, e) >= 0.0))
-            | ((g(n1, d1, s) >= 0.0) & (g(n1, d1, e) >= 0.0))
-            | ((g(n2, d2, s) >= 0.0) & (g(n2, d2, e) >= 0.0));
-        let dv = e - s;
+        let sep = ((g(n0, d0, s) >= bs) & (g(n0, d0, e) >= be))
+            | ((g(n1, d1, s) >= bs) & (g(n1, d1, e) >= be))
+            | ((g(n2, d2, s) >= bs) & (g(n2, d2, e) >= be));
+        let scale = self.scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs();
         let [v0, v1, v2] = self.verts;
-        let c0 = dv.cross(v0 - s);
-        let c1 = dv.cross(v1 - s);
-        let c2 = dv.cross(v2 - s);
-        let pos = (c0 > 0.0) | (c1 > 0.0) | (c2 > 0.0);
-        let neg = (c0 < 0.0) | (c1 < 0.0) | (c2 < 0.0);
-        let point = (dv.x == 0.0) & (dv.y == 0.0);
-        !sep & ((pos & neg) | point)
+        let (p0, m0) = orientation(v0, s, e, scale);
+        let (p1, m1) = orientation(v1, s, e, scale);
+        let (p2, m2) = orientation(v2, s, e, scale);
+        let point = (s.x == e.x) & (s.y == e.y);
+        !sep & (((p0 | p1 | p2) & (m0 | m1 | m2)) | point)
     }
 
     /// The closed segment meets the open (inflated) triangle.
@@ -116,14 +166,17 @@ impl Polygon {
     /// `verts` counter-clockwise and strictly convex (checked by the caller).
     pub(crate) fn new(verts: Vec<Point2>, margin_m: f64) -> Self {
         let n = verts.len();
-        let (normals, offsets) = (0..n)
+        let (normals, offsets): (Vec<Vec2>, Vec<f64>) = (0..n)
             .map(|i| edge_normal(verts[i], verts[(i + 1) % n]))
             .unzip();
+        let scale_m = scale_of(&verts);
         Self {
+            angles: normals.iter().map(|v| v.angle()).collect(),
             verts,
             normals,
             offsets,
             margin_m,
+            scale_m,
         }
     }
 
@@ -133,7 +186,9 @@ impl Polygon {
             verts: &self.verts,
             normals: &self.normals,
             offsets: &self.offsets,
+            angles: &self.angles,
             margin_m: self.margin_m,
+            scale_m: self.scale_m,
         }
     }
 
@@ -161,7 +216,7 @@ fn clip_slab(lo: &mut f64, hi: &mut f64, a: f64, b: f64, min: f64, max: f64) {
 
 impl PolyView<'_> {
     #[inline(always)]
-    fn edge(&self, i: usize) -> (Point2, Point2) {
+    pub(crate) fn edge(&self, i: usize) -> (Point2, Point2) {
         let j = if i + 1 == self.verts.len() { 0 } else { i + 1 };
         (self.verts[i], self.verts[j])
     }
@@ -190,10 +245,16 @@ impl PolyView<'_> {
         (best.0.sqrt(), best.1)
     }
 
+    /// `p` lies inside the open base polygon by more than the rounding band.
+    #[inline(always)]
+    fn inside_base(&self, p: Point2, h: f64) -> bool {
+        h < -band(self.scale_m, p)
+    }
+
     #[inline]
     pub(crate) fn contains(&self, p: Point2) -> bool {
         let h = self.edge_max(p);
-        if h < 0.0 {
+        if self.inside_base(p, h) {
             return true;
         }
         let m = self.margin_m;
@@ -203,32 +264,35 @@ impl PolyView<'_> {
     #[inline]
     pub(crate) fn clearance(&self, p: Point2) -> f64 {
         let h = self.edge_max(p);
-        if h < 0.0 {
+        if self.inside_base(p, h) {
             h - self.margin_m
         } else {
+            // max(h, 0) is the distance in the band, where h may be a rounded negative.
             self.boundary_closest(p).0.max(h) - self.margin_m
         }
     }
 
-    /// Separating-axis test of the closed segment against the open base polygon.
+    /// Separating-axis test of the closed segment against the open base polygon, with
+    /// the rounding band.
     #[inline(always)]
     fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
+        let (bs, be) = (-band(self.scale_m, s), -band(self.scale_m, e));
         for (n, d) in self.normals.iter().zip(self.offsets) {
             let a = n.x * s.x + n.y * s.y - d;
             let b = n.x * e.x + n.y * e.y - d;
-            if a >= 0.0 && b >= 0.0 {
+            if a >= bs && b >= be {
                 return false;
             }
         }
-        let dv = e - s;
-        if dv.x == 0.0 && dv.y == 0.0 {
+        if s.x == e.x && s.y == e.y {
             return true;
         }
+        let scale = self.scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs();
         let (mut pos, mut neg) = (false, false);
         for v in self.verts {
-            let c = dv.cross(*v - s);
-            pos |= c > 0.0;
-            neg |= c < 0.0;
+            let (p, m) = orientation(*v, s, e, scale);
+            pos |= p;
+            neg |= m;
         }
         pos && neg
     }
@@ -271,18 +335,24 @@ impl PolyView<'_> {
             && (self.segment_hits_base(s, e) || self.segment_distance_outside(s, e) < m)
     }
 
-    /// Open chord `(lo, hi)` of the line `s + t d` in the base polygon (Cyrus-Beck).
-    fn base_chord(&self, s: Point2, d: Vec2) -> (f64, f64) {
-        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    /// Open chord `(lo, hi)`, within `[0, 1]`, of the segment `s`-`e` in the base polygon
+    /// (Cyrus-Beck on the end points' edge values, which the rounding band snaps to zero
+    /// as in the separating-axis test).
+    fn base_chord(&self, s: Point2, e: Point2) -> (f64, f64) {
+        let (bs, be) = (band(self.scale_m, s), band(self.scale_m, e));
+        let snap = |g: f64, b: f64| if g.abs() <= b { 0.0 } else { g };
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for (n, off) in self.normals.iter().zip(self.offsets) {
-            clip_slab(
-                &mut lo,
-                &mut hi,
-                n.dot(s.to_vec()) - off,
-                n.dot(d),
-                f64::NEG_INFINITY,
-                0.0,
-            );
+            let a = snap(n.x * s.x + n.y * s.y - off, bs);
+            let b = snap(n.x * e.x + n.y * e.y - off, be);
+            if a >= 0.0 && b >= 0.0 {
+                return (f64::INFINITY, f64::NEG_INFINITY);
+            }
+            if a < 0.0 && b >= 0.0 {
+                hi = hi.min(a / (a - b));
+            } else if b < 0.0 && a >= 0.0 {
+                lo = lo.max(a / (a - b));
+            }
         }
         (lo, hi)
     }
@@ -290,7 +360,7 @@ impl PolyView<'_> {
     pub(crate) fn segment_exposure(&self, seg: &Segment) -> f64 {
         let (s, d) = (seg.start, seg.delta());
         let m = self.margin_m;
-        let (mut lo, mut hi) = self.base_chord(s, d);
+        let (mut lo, mut hi) = self.base_chord(s, seg.end);
         if !(lo < hi) {
             // An empty chord must not widen the hull below.
             (lo, hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -366,48 +436,5 @@ impl PolyView<'_> {
             self.segment_distance_outside(s, e)
         };
         fix_sign(raw - self.margin_m, self.segment_intersects(seg))
-    }
-}
-
-impl ArcClearance for PolyView<'_> {
-    fn sample(&self, arc: &ArcGeom, s: f64, w: f64) -> ArcSample {
-        let (p, tan) = arc.point_tangent(s);
-        let kappa = arc.curvature();
-        let m = self.margin_m;
-        // Each edge function along the arc has |g'| = |n . tangent| and |g''| <= kappa.
-        let (mut h, mut lo_h, mut hi_h) = (f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
-        let curve = 0.5 * kappa * w * w;
-        for (n, d) in self.normals.iter().zip(self.offsets) {
-            let g = n.x * p.x + n.y * p.y - d;
-            let spread = n.dot(tan).abs() * w + curve;
-            h = h.max(g);
-            lo_h = lo_h.max(g - spread);
-            hi_h = hi_h.max(g + spread);
-        }
-        if h < 0.0 {
-            let mut smp = ArcSample::lipschitz(h - m, w);
-            smp.lower = smp.lower.max(lo_h - m);
-            if hi_h < 0.0 {
-                smp.upper = smp.upper.min(hi_h - m);
-            }
-            return smp;
-        }
-        let (dist, q) = self.boundary_closest(p);
-        let sd = dist.max(h);
-        let mut smp = ArcSample::lipschitz(sd - m, w);
-        smp.lower = smp.lower.max(lo_h - m);
-        if dist > 0.0 {
-            let slope = (p - q).dot(tan) / dist;
-            // The signed distance of a convex set is convex: its gradient inequality bounds
-            // it from below everywhere.
-            smp = smp.with_convex_lower(slope, kappa, w);
-            let delta = sd - w;
-            if delta > 0.0 {
-                // The whole interval is outside the base polygon, where the distance is
-                // C^{1,1} with |Hessian| <= 1 / distance.
-                smp = smp.with_second_order(slope, 1.0 / delta + kappa, w);
-            }
-        }
-        smp
     }
 }

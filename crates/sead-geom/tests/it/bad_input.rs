@@ -42,7 +42,7 @@ fn nan_and_infinite_numbers_are_rejected() {
     assert!(matches!(
         Threat::from_spec(&t),
         Err(GeomError::NotFinite {
-            what: "azimuth_rad",
+            field: "azimuth_rad",
             ..
         })
     ));
@@ -61,7 +61,7 @@ fn non_positive_sizes_are_rejected() {
     assert_eq!(
         Threat::from_spec(&circle(0.0, -1.0)),
         Err(GeomError::NotPositive {
-            what: "radius_m",
+            field: "radius_m",
             value_m: -1.0
         })
     );
@@ -76,7 +76,10 @@ fn non_positive_sizes_are_rejected() {
     };
     assert!(matches!(
         Threat::from_spec(&t),
-        Err(GeomError::NotPositive { what: "side_m", .. })
+        Err(GeomError::NotPositive {
+            field: "side_m",
+            ..
+        })
     ));
     assert!(matches!(
         Threat::from_spec(&ellipse(-2.0, 3.0)),
@@ -157,7 +160,10 @@ fn bad_margins_are_rejected() {
     let t = Threat::from_spec(&circle(0.0, 1.0)).unwrap();
     assert_eq!(
         t.with_margin(-0.5),
-        Err(GeomError::NegativeMargin { margin_m: -0.5 })
+        Err(GeomError::Negative {
+            field: "margin_m",
+            value_m: -0.5
+        })
     );
     assert!(matches!(
         t.with_margin(f64::NAN),
@@ -165,7 +171,7 @@ fn bad_margins_are_rejected() {
     ));
     assert!(matches!(
         ThreatField::from_specs(&[], -1.0),
-        Err(GeomError::NegativeMargin { .. })
+        Err(GeomError::Negative { .. })
     ));
     assert!(matches!(
         ThreatField::from_specs(&[circle(0.0, 1.0), circle(0.0, -1.0)], 0.0),
@@ -174,8 +180,36 @@ fn bad_margins_are_rejected() {
     let f = ThreatField::from_specs(&[circle(0.0, 1.0)], 0.0).unwrap();
     assert!(matches!(
         f.with_margin(-1.0),
-        Err(GeomError::NegativeMargin { .. })
+        Err(GeomError::Negative { .. })
     ));
+}
+
+#[test]
+fn errors_name_the_field_at_fault() {
+    let tri = |y: f64, side_m: f64, azimuth_rad: f64| ThreatSpec::Triangle {
+        center_m: [0.0, y],
+        side_m,
+        azimuth_rad,
+    };
+    let field = |spec: &ThreatSpec| Threat::from_spec(spec).unwrap_err().field();
+    assert_eq!(field(&tri(f64::NAN, 9.0, 0.0)), "center_m");
+    assert_eq!(field(&tri(0.0, -1.0, 0.0)), "side_m");
+    assert_eq!(field(&tri(0.0, 1.0, f64::INFINITY)), "azimuth_rad");
+    assert_eq!(field(&circle(0.0, 0.0)), "radius_m");
+    assert_eq!(field(&ellipse(f64::NAN, 2.0)), "semi_minor_m");
+    assert_eq!(field(&ellipse(1.0, 0.5)), "axis_ratio");
+    assert_eq!(field(&ellipse(1e300, 1e10)), "axis_ratio");
+    let bad = polygon(&[[0.0, 0.0], [1.0, 0.0], [f64::INFINITY, 1.0]]);
+    let e = Threat::from_spec(&bad).unwrap_err();
+    assert_eq!((e.field(), e.vertex_index()), ("vertices_m", Some(2)));
+    let dart = polygon(&[[0.0, 0.0], [2.0, 1.0], [0.0, 2.0], [0.5, 1.0]]);
+    let e = Threat::from_spec(&dart).unwrap_err();
+    assert_eq!(e.field(), "vertices_m");
+    assert!(e.vertex_index().is_some());
+    assert_eq!(field(&polygon(&[[0.0, 0.0]])), "vertices_m");
+    let t = Threat::from_spec(&circle(0.0, 1.0)).unwrap();
+    assert_eq!(t.with_margin(-1.0).unwrap_err().field(), "margin_m");
+    assert_eq!(t.with_margin(f64::NAN).unwrap_err().field(), "margin_m");
 }
 
 #[test]

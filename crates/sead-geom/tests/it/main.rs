@@ -8,5 +8,6 @@ mod bad_input;
 mod contract;
 mod edge_cases;
 mod field;
+mod issue16;
 mod paper;
 mod strategies;
