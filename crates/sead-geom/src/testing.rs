@@ -5,12 +5,24 @@
 //! contract on its own data (for example on the threats and paths of a scenario):
 //!
 //! - [`check_point`]: `contains(p) == (clearance_m(p) < 0)`;
-//! - [`check_primitive`]: exposure is `>= 0` and `<= length`; `intersects` agrees with the
-//!   sign of `primitive_clearance_m`; positive exposure implies `intersects`; exposure is
-//!   additive when the primitive is split; exposure, intersection and clearance agree with
-//!   a dense sampling of the primitive (within what the sampling step can resolve);
+//! - [`check_consistency`]: the three answers agree exactly (`exposure_m > 0` exactly when
+//!   `intersects`, for a primitive of positive length; `primitive_clearance_m < 0` exactly
+//!   when `intersects`), and are invariant under reversing the primitive (bit for bit for
+//!   segments; for arcs, whose reversal rounds the start angle, within the tolerance);
+//!   an invalid primitive gives NaN clearance and exposure and `intersects` false;
+//! - [`check_primitive`]: [`check_consistency`], exposure is `>= 0` and `<= length`,
+//!   exposure is additive when the primitive is split, and exposure, intersection and
+//!   clearance agree with a dense sampling of the primitive (within what the sampling step
+//!   can resolve; a sample within `tolerance_m` of the boundary decides nothing);
 //! - [`check_rigid_motion`]: the answers do not change when the threat and the primitive
 //!   are moved and rotated together.
+//!
+//! The generators build the primitives that stress the boundary policy of the crate from a
+//! threat's own numbers: [`edge_segment`] and [`vertex_segment`] (on and along the edges
+//! and through the vertices of triangles and polygons), [`edge_tangent_arc`] (arcs tangent
+//! to an edge from inside or outside) and [`ellipse_tangent_segment`] (segments nearly
+//! tangent to an ellipse). Feed them random parameters (for example from proptest) and
+//! check the results with [`check_consistency`] or [`check_primitive`].
 //!
 //! ```
 //! use sead_geom::testing::{check_primitive, check_rigid_motion, ContractConfig};
@@ -97,6 +109,10 @@ pub fn check_primitive(
     prim: &Primitive,
     cfg: &ContractConfig,
 ) -> Result<(), ContractViolation> {
+    check_consistency(threat, prim, cfg)?;
+    if !prim.is_valid() {
+        return Ok(());
+    }
     let len = prim.length_m();
     let tol = cfg.tolerance_m;
     let exposure = threat.exposure_m(prim);
@@ -109,24 +125,19 @@ pub fn check_primitive(
             format!("exposure {exposure} m, length {len} m"),
         );
     }
-    if !clearance.is_finite() || intersects != (clearance < 0.0) {
-        return fail(
-            "intersects_vs_clearance",
-            format!("intersects = {intersects}, clearance = {clearance} m"),
-        );
-    }
-    if exposure > tol && !intersects {
-        return fail(
-            "exposure_implies_intersects",
-            format!("exposure {exposure} m but intersects = false"),
-        );
-    }
 
     // Additivity under splitting.
     for frac in cfg.split_fractions {
         let (a, b) = prim.split_at(frac * len);
         let sum = threat.exposure_m(&a) + threat.exposure_m(&b);
-        if (sum - exposure).abs() > tol.max(1e-12 * len) {
+        // Within `tol` of a tangency the chord is ill-conditioned (its length grows as the
+        // square root of the depth): allow what the sampling step resolves.
+        let allowed = if clearance.abs() <= tol {
+            len / cfg.samples.max(1) as f64
+        } else {
+            tol.max(1e-12 * len)
+        };
+        if (sum - exposure).abs() > allowed {
             return fail(
                 "exposure_additive",
                 format!("split at {frac}: {sum} m != {exposure} m"),
@@ -166,7 +177,8 @@ pub fn check_primitive(
         let c = threat.clearance_m(p);
         min_sample = min_sample.min(c);
         let inside = c < 0.0;
-        any_inside |= inside;
+        // A sample rounded onto the wrong side of the boundary decides nothing.
+        any_inside |= c < -tol;
         if prev_inside.is_some_and(|q| q != inside) {
             crossings += 1;
         }
@@ -200,6 +212,72 @@ pub fn check_primitive(
         return fail(
             "clearance_vs_sampling",
             format!("sampled minimum {min_sample} m, primitive clearance {clearance} m"),
+        );
+    }
+    Ok(())
+}
+
+/// The three answers agree and do not change when `prim` is reversed (see the module
+/// docs).
+///
+/// # Errors
+/// The rule broken: `invalid_primitive_propagates_nan`, `exposure_vs_intersects`,
+/// `clearance_vs_intersects`, `reversal_exposure`, `reversal_intersects`,
+/// `reversal_clearance`.
+pub fn check_consistency(
+    threat: &Threat,
+    prim: &Primitive,
+    cfg: &ContractConfig,
+) -> Result<(), ContractViolation> {
+    let answers = |p: &Primitive| {
+        (
+            threat.exposure_m(p),
+            threat.intersects(p),
+            threat.primitive_clearance_m(p),
+        )
+    };
+    let (exposure, intersects, clearance) = answers(prim);
+    if !prim.is_valid() {
+        if intersects || !exposure.is_nan() || !clearance.is_nan() {
+            return fail(
+                "invalid_primitive_propagates_nan",
+                format!("{prim:?}: {exposure} m, {intersects}, {clearance} m"),
+            );
+        }
+        return Ok(());
+    }
+    let len = prim.length_m();
+    if len > 0.0 && (exposure > 0.0) != intersects {
+        return fail(
+            "exposure_vs_intersects",
+            format!("exposure {exposure} m, intersects = {intersects}"),
+        );
+    }
+    if !clearance.is_finite() || (clearance < 0.0) != intersects {
+        return fail(
+            "clearance_vs_intersects",
+            format!("intersects = {intersects}, clearance = {clearance} m"),
+        );
+    }
+    let (rev_exposure, rev_intersects, rev_clearance) = answers(&prim.reversed());
+    let exact = matches!(prim, Primitive::Segment(_));
+    let tol = if exact { 0.0 } else { cfg.tolerance_m };
+    if (rev_exposure - exposure).abs() > tol {
+        return fail(
+            "reversal_exposure",
+            format!("{exposure} m, reversed {rev_exposure} m"),
+        );
+    }
+    if rev_intersects != intersects && (exact || clearance.abs() > tol) {
+        return fail(
+            "reversal_intersects",
+            format!("{intersects}, reversed {rev_intersects} (clearance {clearance} m)"),
+        );
+    }
+    if (rev_clearance - clearance).abs() > tol {
+        return fail(
+            "reversal_clearance",
+            format!("{clearance} m, reversed {rev_clearance} m"),
         );
     }
     Ok(())
@@ -313,4 +391,101 @@ pub fn transform_spec(spec: &ThreatSpec, translation: Vec2, rotation_rad: f64) -
             vertices_m: vertices_m.iter().map(|v| tp(*v)).collect(),
         },
     }
+}
+
+/// The segment from `a + from (b - a)` to `a + to (b - a)` along edge `edge` (from
+/// vertex `edge` to the next) of a triangle or polygon threat, built from its own vertices;
+/// `from` and `to` outside `[0, 1]` extend the edge. `None` for circles and ellipses.
+///
+/// With `from, to` in `{0, 1}` the end points are the vertices themselves. The segment
+/// lies on the base shape's boundary, so against the threat without margin it never
+/// enters: exposure 0, `intersects` false, clearance 0 (within rounding).
+pub fn edge_segment(threat: &Threat, edge: usize, from: f64, to: f64) -> Option<Primitive> {
+    let v = threat.vertices()?;
+    let a = v[edge % v.len()];
+    let b = v[(edge + 1) % v.len()];
+    let at = |t: f64| {
+        if t == 0.0 {
+            a
+        } else if t == 1.0 {
+            b
+        } else {
+            a.lerp(b, t)
+        }
+    };
+    Some(Segment::new(at(from), at(to)).into())
+}
+
+/// A segment through vertex `vertex` of a triangle or polygon threat, in direction
+/// `direction_rad`, from `before_m` metres before the vertex to `after_m` metres after it
+/// (either may be zero: the segment then ends at the vertex itself). `None` for circles
+/// and ellipses.
+pub fn vertex_segment(
+    threat: &Threat,
+    vertex: usize,
+    direction_rad: f64,
+    before_m: f64,
+    after_m: f64,
+) -> Option<Primitive> {
+    let v = threat.vertices()?;
+    let p = v[vertex % v.len()];
+    let u = Vec2::from_angle(direction_rad);
+    let end = |d: f64| if d == 0.0 { p } else { p + u * d };
+    Some(Segment::new(end(-before_m), end(after_m)).into())
+}
+
+/// An arc of radius `radius_m` whose circle touches edge `edge` of a triangle or polygon
+/// threat at the point `a + at (b - a)` of the edge, from inside the edge's half-plane
+/// (`inside = true`) or from outside, starting at polar angle `start_rad` with sweep
+/// `sweep_rad`. `None` for circles and ellipses.
+pub fn edge_tangent_arc(
+    threat: &Threat,
+    edge: usize,
+    at: f64,
+    radius_m: f64,
+    inside: bool,
+    start_rad: f64,
+    sweep_rad: f64,
+) -> Option<Primitive> {
+    let v = threat.vertices()?;
+    let a = v[edge % v.len()];
+    let b = v[(edge + 1) % v.len()];
+    // Vertices are counter-clockwise: the outward normal is the edge direction turned
+    // clockwise.
+    let outward = -(b - a).perp().normalized()?;
+    let touch = a.lerp(b, at);
+    let side = if inside { -1.0 } else { 1.0 };
+    let center = touch + outward * (side * radius_m);
+    Some(Arc::new(center, radius_m, start_rad, sweep_rad).into())
+}
+
+/// A segment along the tangent of an ellipse spec at the boundary point of parameter
+/// `param_rad` (`(a cos t, b sin t)` in the ellipse frame), moved by `offset_m` along the
+/// outward normal (negative: into the ellipse, by that depth), from `before_m` metres
+/// before the tangent point to `after_m` after it. `None` for other shapes.
+pub fn ellipse_tangent_segment(
+    spec: &ThreatSpec,
+    param_rad: f64,
+    offset_m: f64,
+    before_m: f64,
+    after_m: f64,
+) -> Option<Primitive> {
+    let ThreatSpec::Ellipse {
+        center_m,
+        semi_minor_m,
+        axis_ratio,
+        azimuth_rad,
+    } = spec
+    else {
+        return None;
+    };
+    let (b, a) = (*semi_minor_m, axis_ratio * semi_minor_m);
+    let (s, c) = param_rad.sin_cos();
+    let axis = Vec2::from_angle(*azimuth_rad);
+    let local = |x: f64, y: f64| axis * x + axis.perp() * y;
+    let point = Point2::from(*center_m) + local(a * c, b * s);
+    let tangent = local(-a * s, b * c).normalized()?;
+    let normal = local(b * c, a * s).normalized()?;
+    let base = point + normal * offset_m;
+    Some(Segment::new(base - tangent * before_m, base + tangent * after_m).into())
 }

@@ -126,6 +126,10 @@ fn boundary_angles(view: &PolyView<'_>, r: &Range, width: f64) -> Option<Angles>
         }
         if k + big_r > tol {
             push_pair(&mut out, view.angles[i], -k / big_r, r.lo, width);
+        } else {
+            // Touching from inside at the circle point farthest along the normal: a cut,
+            // so that no piece is classified by its midpoint on the boundary.
+            out.push(view.angles[i], r.lo, width);
         }
     }
     if m > 0.0 {

@@ -82,3 +82,44 @@ pub fn arc() -> impl Strategy<Value = Primitive> {
 pub fn primitive() -> impl Strategy<Value = Primitive> {
     prop_oneof![segment(), arc()]
 }
+
+/// Triangles and polygons anywhere up to 1e6 m from the origin, any rotation.
+pub fn straight_edged() -> impl Strategy<Value = ThreatSpec> {
+    (
+        prop_oneof![triangle(), polygon()],
+        prop_oneof![Just(0.0), -1e6..1e6],
+        prop_oneof![Just(0.0), -1e6..1e6],
+        -PI..PI,
+    )
+        .prop_map(|(spec, dx, dy, rot)| {
+            sead_geom::testing::transform_spec(&spec, sead_geom::Vec2::new(dx, dy), rot)
+        })
+}
+
+/// Thin ellipses (axis ratio 5 to 60), any rotation.
+pub fn thin_ellipse() -> impl Strategy<Value = ThreatSpec> {
+    (-50.0..50.0, -50.0..50.0, 0.2..10.0, 5.0..60.0, -PI..PI).prop_map(|(x, y, r, sigma, az)| {
+        ThreatSpec::Ellipse {
+            center_m: [x, y],
+            semi_minor_m: r,
+            axis_ratio: sigma,
+            azimuth_rad: az,
+        }
+    })
+}
+
+/// A fraction along an edge: often exactly a vertex (0 or 1), else inside or beyond it.
+pub fn edge_fraction() -> impl Strategy<Value = f64> {
+    prop_oneof![Just(0.0), Just(1.0), -0.5..1.5, 0.0..1.0]
+}
+
+/// A depth or height near tangency: +-1e-12 m to +-1e-2 m, or exactly zero.
+pub fn near_tangent_offset() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(0.0),
+        (-12.0..-2.0f64, any::<bool>()).prop_map(|(e, neg)| {
+            let v = 10f64.powf(e);
+            if neg { -v } else { v }
+        })
+    ]
+}
