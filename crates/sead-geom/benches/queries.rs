@@ -1,5 +1,6 @@
-//! Query benchmarks (seeded): one primitive against one threat of each kind, against a
-//! bare segment-circle loop as the baseline, and whole-field queries with 20, 200 and 2000
+//! Query benchmarks (seeded): one primitive against one threat of each kind (segments and
+//! arcs: arcs against triangles and polygons are closed form, target within 2x of a segment
+//! against the same shape), against a bare segment-circle loop as the baseline, and whole-field queries with 20, 200 and 2000
 //! threats against a brute-force loop over all threats.
 //!
 //! Every benchmark runs a batch of `BATCH` primitives; criterion's throughput line gives
@@ -175,7 +176,25 @@ fn single_threat(c: &mut Criterion) {
                     .sum::<f64>()
             })
         });
+        g.bench_function(BenchmarkId::new("clearance", name), |b| {
+            b.iter(|| {
+                black_box(&arc_prims)
+                    .iter()
+                    .map(|p| t.primitive_clearance_m(p))
+                    .sum::<f64>()
+            })
+        });
     }
+    // Closed-form arcs against a triangle with a margin (rounded corners).
+    let t = Threat::from_spec_with_margin(&one_of_each()[1].1, 50.0).unwrap();
+    g.bench_function(BenchmarkId::new("exposure", "triangle_m50"), |b| {
+        b.iter(|| {
+            black_box(&arc_prims)
+                .iter()
+                .map(|p| t.exposure_m(p))
+                .sum::<f64>()
+        })
+    });
     g.finish();
 }
 

@@ -20,14 +20,39 @@
 //!   (a rounded Minkowski sum for polygons, the offset curve for ellipses). Clearance with a
 //!   margin is the base shape's signed distance minus `m`, exact because the shapes are
 //!   convex.
-//! - `contains(p) == (clearance_m(p) < 0)` and
-//!   `intersects(prim) == (primitive_clearance_m(prim) < 0)`, always (the sign comes from
-//!   the predicate, the magnitude from the distance).
-//! - Points and segments are exact (closed forms, separating axes, Eberly's point-ellipse
-//!   distance, convex one-dimensional minimisation); arcs are exact against circles and
-//!   certified to [`ARC_TOLERANCE_M`] against the other shapes (see [`Threat`]).
+//! - Points, segments, and arcs against circles, triangles and polygons are exact (closed
+//!   forms, separating axes, Eberly's point-ellipse distance, convex one-dimensional
+//!   minimisation, circle-line and circle-circle crossings); arcs against ellipses are
+//!   certified to [`ARC_TOLERANCE_M`] by subdivision (see [`Threat`]).
 //! - Bad input (NaN, non-positive sizes, `axis_ratio <= 1`, bad polygons, negative
-//!   margins) is a [`GeomError`] from the checked constructors; queries never panic.
+//!   margins) is a [`GeomError`] from the checked constructors, naming the field at fault
+//!   ([`GeomError::field`]); queries never panic.
+//!
+//! ## Boundary and tangency policy
+//!
+//! Every query of a primitive gives one answer, whatever the rounding near the boundary:
+//! `intersects` is decided once, and the other two answers are derived to agree with it,
+//! so that for every shape, margin and primitive of positive length `exposure_m > 0`
+//! exactly when `intersects`, and `primitive_clearance_m < 0` exactly when `intersects`
+//! (also `contains(p) == (clearance_m(p) < 0)`); where the computed magnitude disagrees
+//! (only within rounding of a tangency) it is replaced by 0, or by the smallest positive
+//! exposure / negative clearance the length resolves. Segments are evaluated in a canonical
+//! (lexicographic) order of their end points, so a segment and its reverse get bit-identical
+//! answers; an arc and its reverse agree to rounding of the start angle. Triangle and
+//! polygon edges have a rounding band: an edge function, or the orientation of a vertex
+//! against a segment, within 16 ulps of the magnitude of the coordinates involved counts as
+//! zero, so a point that lies on an edge up to rounding is on the boundary, a segment along
+//! an edge or through a vertex from outside does not enter, and a circle within the band of
+//! touching an edge line touches it (from outside: no exposure; from inside: no crossing).
+//! Against curved boundaries (circles, ellipses, offset curves) the decision is the
+//! floating-point one, exact up to rounding; a primitive that enters by less than the
+//! rounding error (about 1e-15 relative, [`ARC_TOLERANCE_M`] for arcs against ellipses) may
+//! be reported either way, but all three answers report the same. Where the subdivision of
+//! an arc against an ellipse runs out of budget (pathological input only) it answers
+//! conservatively: inside for `intersects` and `exposure_m`, a lower bound for the
+//! clearance. A primitive that is not valid ([`Primitive::is_valid`]: NaN or infinite
+//! numbers, a negative arc radius) gives NaN clearance and exposure and `intersects` false;
+//! [`Arc::try_new`] and [`Segment::try_new`] reject it up front.
 //!
 //! The [`testing`] module is a reusable contract suite for these rules.
 //!
@@ -88,7 +113,8 @@ pub use primitive::{Aabb, Arc, Primitive, Segment};
 pub use spec::ThreatSpec;
 pub use threat::{Threat, ThreatKind};
 
-/// Sub-arc length at which the certified subdivision of arcs against triangles, polygons
-/// and ellipses stops, metres: arc exposure is exact to within this per boundary
-/// crossing, arc clearance to within this.
+/// Sub-arc length at which the certified subdivision of arcs against ellipses stops,
+/// metres: arc exposure against an ellipse is exact to within this per boundary crossing,
+/// arc clearance to within this. (Arcs against circles, triangles and polygons are closed
+/// form.)
 pub const ARC_TOLERANCE_M: f64 = shape::arcs::ARC_TOL_M;

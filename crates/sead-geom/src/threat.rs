@@ -7,11 +7,12 @@
 //! | Shape | points | segments | arcs |
 //! |---|---|---|---|
 //! | circle | closed form | closed form (quadratic) | closed form (two circles) |
-//! | triangle, polygon | edge functions, nearest edge | separating axes, Cyrus-Beck clip | certified subdivision |
+//! | triangle, polygon | edge functions, nearest edge | separating axes, Cyrus-Beck clip | closed form (circle-line and circle-circle crossings) |
 //! | ellipse | implicit function, Eberly distance | quadratic; with a margin, convex 1-D minimum and roots | certified subdivision |
 //!
 //! "Certified subdivision" (see [`crate::ARC_TOLERANCE_M`]): exposure is exact to within
-//! `1e-9` m per boundary crossing, clearance to within `1e-9` m.
+//! `1e-9` m per boundary crossing, clearance to within `1e-9` m. The boundary and tangency
+//! policy shared by all of them is in the crate docs.
 
 use core::f64::consts::TAU;
 
@@ -42,8 +43,10 @@ pub enum ThreatKind {
 /// for an ellipse the exact offset curve. A point exactly on the boundary is outside, and a
 /// segment or arc that only touches the boundary does not intersect.
 ///
-/// Invariants kept by every query: `contains(p) == (clearance_m(p) < 0.0)` and
-/// `intersects(prim) == (primitive_clearance_m(prim) < 0.0)`; clearance is the signed
+/// Invariants kept by every query: `contains(p) == (clearance_m(p) < 0.0)`,
+/// `intersects(prim) == (primitive_clearance_m(prim) < 0.0)` and, for a primitive of
+/// positive length, `intersects(prim) == (exposure_m(prim) > 0.0)`, the same for `prim` and
+/// its reverse (crate docs, "Boundary and tangency policy"); clearance is the signed
 /// distance to the region's boundary (for a margin `m`, the base shape's signed distance
 /// minus `m`, exact because every base shape is convex).
 ///
