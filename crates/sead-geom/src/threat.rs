@@ -377,10 +377,11 @@ impl Threat {
     /// The closed segment has a point inside the open region.
     #[inline(always)]
     pub fn segment_intersects(&self, seg: &Segment) -> bool {
-        seg.is_valid() && self.segment_hits(&canonical(seg))
+        seg.is_valid() && self.segment_hits(seg)
     }
 
-    /// [`Threat::segment_intersects`] of a valid segment in canonical order.
+    /// [`Threat::segment_intersects`] of a valid segment. Every shape's test is exactly
+    /// symmetric in the end points (no canonical order needed).
     #[inline(always)]
     fn segment_hits(&self, seg: &Segment) -> bool {
         match &self.shape {

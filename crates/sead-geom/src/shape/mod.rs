@@ -109,8 +109,10 @@ pub(crate) fn line_disc_chord(s: Point2, d: Vec2, c: Point2, r2: f64) -> Option<
 /// The closed segment `s`-`e` meets the open disc of squared radius `r2` at `c`.
 ///
 /// Division-free and branch-free (random hit/miss patterns cost no mispredictions): the
-/// start or end is inside, or the perpendicular foot lies strictly between them and is
-/// inside (`ff - b^2 / a < r2  <=>  (ff - r2) a < b^2`).
+/// start or end is inside, or the perpendicular foot lies strictly between them
+/// (`f . d < 0 < g . d`) and is inside (`(f x g)^2 < r2 |d|^2`, the squared distance of the
+/// line without the cancellation of `|f|^2 - (f . d)^2 / |d|^2`). Exactly symmetric in
+/// `s` and `e`: swapping them negates `d` and `f x g` without rounding.
 #[inline(always)]
 pub(crate) fn segment_hits_disc(s: Point2, e: Point2, c: Point2, r2: f64) -> bool {
     let (fx, fy) = (s.x - c.x, s.y - c.y);
@@ -119,8 +121,10 @@ pub(crate) fn segment_hits_disc(s: Point2, e: Point2, c: Point2, r2: f64) -> boo
     let ff = fx * fx + fy * fy;
     let gg = gx * gx + gy * gy;
     let a = dx * dx + dy * dy;
-    let b = fx * dx + fy * dy;
-    (ff < r2) | (gg < r2) | ((b < 0.0) & (-b < a) & ((ff - r2) * a < b * b))
+    let fd = fx * dx + fy * dy;
+    let gd = gx * dx + gy * dy;
+    let cross = fx * gy - fy * gx;
+    (ff < r2) | (gg < r2) | ((fd < 0.0) & (gd > 0.0) & (cross * cross < r2 * a))
 }
 
 /// Length of the parameter interval `(lo, hi)` inside `[0, 1]`.

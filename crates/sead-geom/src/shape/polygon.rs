@@ -72,19 +72,24 @@ fn band(scale_m: f64, p: Point2) -> f64 {
     SNAP_ULPS * f64::EPSILON * (scale_m + p.x.abs() + p.y.abs())
 }
 
-/// `v` is strictly on one side of the line through `s` and `e` (+1 left, -1 right), or
-/// within the rounding band of the orientation (0). The band covers the arithmetic error
-/// and end points rounded off a vertex's line by a few ulps.
+/// `v` is strictly left or strictly right of the line through `s` and `e` (both false
+/// within the rounding band of the orientation). `band_scale` is [`SNAP_ULPS`] ulps of the
+/// magnitude of the shape and both end points: the band covers the arithmetic error and
+/// end points rounded off a vertex's line by a few ulps. Exactly antisymmetric in `s`, `e`.
 #[inline(always)]
-fn orientation(v: Point2, s: Point2, e: Point2, scale: f64) -> (bool, bool) {
+fn orientation(v: Point2, s: Point2, e: Point2, band_scale: f64) -> (bool, bool) {
     let a = v - s;
     let b = v - e;
     let c = a.cross(b);
-    let bound = SNAP_ULPS
-        * f64::EPSILON
-        * (a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs())
-        * (scale + v.x.abs() + v.y.abs());
+    let bound = band_scale * (a.x.abs() + a.y.abs() + b.x.abs() + b.y.abs());
     (c > bound, c < -bound)
+}
+
+/// The scale of [`orientation`]'s band for the segment `s`-`e` against a shape of scale
+/// `scale_m`.
+#[inline(always)]
+fn orientation_scale(scale_m: f64, s: Point2, e: Point2) -> f64 {
+    SNAP_ULPS * f64::EPSILON * (2.0 * scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs())
 }
 
 /// Outward normal and offset of the edge `a -> b` of a counter-clockwise polygon.
@@ -142,7 +147,7 @@ impl Triangle {
         let sep = ((g(n0, d0, s) >= bs) & (g(n0, d0, e) >= be))
             | ((g(n1, d1, s) >= bs) & (g(n1, d1, e) >= be))
             | ((g(n2, d2, s) >= bs) & (g(n2, d2, e) >= be));
-        let scale = self.scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs();
+        let scale = orientation_scale(self.scale_m, s, e);
         let [v0, v1, v2] = self.verts;
         let (p0, m0) = orientation(v0, s, e, scale);
         let (p1, m1) = orientation(v1, s, e, scale);
@@ -287,7 +292,7 @@ impl PolyView<'_> {
         if s.x == e.x && s.y == e.y {
             return true;
         }
-        let scale = self.scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs();
+        let scale = orientation_scale(self.scale_m, s, e);
         let (mut pos, mut neg) = (false, false);
         for v in self.verts {
             let (p, m) = orientation(*v, s, e, scale);
