@@ -86,10 +86,13 @@ fn orientation(v: Point2, s: Point2, e: Point2, band_scale: f64) -> (bool, bool)
 }
 
 /// The scale of [`orientation`]'s band for the segment `s`-`e` against a shape of scale
-/// `scale_m`.
+/// `scale_m`, and a bound of the band over all vertices (for a fast path that needs no
+/// band when every orientation clears it).
 #[inline(always)]
-fn orientation_scale(scale_m: f64, s: Point2, e: Point2) -> f64 {
-    SNAP_ULPS * f64::EPSILON * (2.0 * scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs())
+fn orientation_scale(scale_m: f64, s: Point2, e: Point2) -> (f64, f64) {
+    let sum = 2.0 * scale_m + s.x.abs() + s.y.abs() + e.x.abs() + e.y.abs();
+    let k = SNAP_ULPS * f64::EPSILON * sum;
+    (k, k * sum)
 }
 
 /// Outward normal and offset of the edge `a -> b` of a counter-clockwise polygon.
@@ -147,13 +150,21 @@ impl Triangle {
         let sep = ((g(n0, d0, s) >= bs) & (g(n0, d0, e) >= be))
             | ((g(n1, d1, s) >= bs) & (g(n1, d1, e) >= be))
             | ((g(n2, d2, s) >= bs) & (g(n2, d2, e) >= be));
-        let scale = orientation_scale(self.scale_m, s, e);
+        let (scale, loose) = orientation_scale(self.scale_m, s, e);
         let [v0, v1, v2] = self.verts;
-        let (p0, m0) = orientation(v0, s, e, scale);
-        let (p1, m1) = orientation(v1, s, e, scale);
-        let (p2, m2) = orientation(v2, s, e, scale);
+        let c = |v: Point2| (v - s).cross(v - e);
+        let (c0, c1, c2) = (c(v0), c(v1), c(v2));
+        let straddles = if (c0.abs() > loose) & (c1.abs() > loose) & (c2.abs() > loose) {
+            // Every orientation is far outside its rounding band.
+            ((c0 > 0.0) | (c1 > 0.0) | (c2 > 0.0)) & ((c0 < 0.0) | (c1 < 0.0) | (c2 < 0.0))
+        } else {
+            let (p0, m0) = orientation(v0, s, e, scale);
+            let (p1, m1) = orientation(v1, s, e, scale);
+            let (p2, m2) = orientation(v2, s, e, scale);
+            (p0 | p1 | p2) & (m0 | m1 | m2)
+        };
         let point = (s.x == e.x) & (s.y == e.y);
-        !sep & (((p0 | p1 | p2) & (m0 | m1 | m2)) | point)
+        !sep & (straddles | point)
     }
 
     /// The closed segment meets the open (inflated) triangle.
@@ -292,10 +303,15 @@ impl PolyView<'_> {
         if s.x == e.x && s.y == e.y {
             return true;
         }
-        let scale = orientation_scale(self.scale_m, s, e);
+        let (scale, loose) = orientation_scale(self.scale_m, s, e);
         let (mut pos, mut neg) = (false, false);
         for v in self.verts {
-            let (p, m) = orientation(*v, s, e, scale);
+            let c = (*v - s).cross(*v - e);
+            let (p, m) = if c.abs() > loose {
+                (c > 0.0, c < 0.0)
+            } else {
+                orientation(*v, s, e, scale)
+            };
             pos |= p;
             neg |= m;
         }
