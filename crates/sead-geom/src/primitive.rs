@@ -78,13 +78,11 @@ impl Segment {
         Ok(seg)
     }
 
-    /// Every coordinate is finite.
+    /// Every coordinate is finite (and their sum is: magnitudes beyond about 4e307 m, where
+    /// lengths overflow anyway, count as invalid too). One check in the hot path.
     #[inline]
     pub fn is_valid(&self) -> bool {
-        self.start.x.is_finite()
-            & self.start.y.is_finite()
-            & self.end.x.is_finite()
-            & self.end.y.is_finite()
+        (self.start.x + self.start.y + self.end.x + self.end.y).is_finite()
     }
 
     /// The same points flown from `end` to `start`.

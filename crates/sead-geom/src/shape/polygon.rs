@@ -72,6 +72,13 @@ fn band(scale_m: f64, p: Point2) -> f64 {
     SNAP_ULPS * f64::EPSILON * (scale_m + p.x.abs() + p.y.abs())
 }
 
+/// The rounding band of the edge functions at both end points of a segment: the band of
+/// the larger end point (so a zero-length segment gets the band of its point).
+#[inline(always)]
+fn segment_band(scale_m: f64, s: Point2, e: Point2) -> f64 {
+    SNAP_ULPS * f64::EPSILON * (scale_m + (s.x.abs() + s.y.abs()).max(e.x.abs() + e.y.abs()))
+}
+
 /// `v` is strictly left or strictly right of the line through `s` and `e` (both false
 /// within the rounding band of the orientation). `band_scale` is [`SNAP_ULPS`] ulps of the
 /// magnitude of the shape and both end points: the band covers the arithmetic error and
@@ -145,7 +152,8 @@ impl Triangle {
     fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
         let [n0, n1, n2] = self.normals;
         let [d0, d1, d2] = self.offsets;
-        let (bs, be) = (-band(self.scale_m, s), -band(self.scale_m, e));
+        let bs = -segment_band(self.scale_m, s, e);
+        let be = bs;
         let g = |n: Vec2, d: f64, p: Point2| n.x * p.x + n.y * p.y - d;
         let sep = ((g(n0, d0, s) >= bs) & (g(n0, d0, e) >= be))
             | ((g(n1, d1, s) >= bs) & (g(n1, d1, e) >= be))
@@ -292,7 +300,8 @@ impl PolyView<'_> {
     /// the rounding band.
     #[inline(always)]
     fn segment_hits_base(&self, s: Point2, e: Point2) -> bool {
-        let (bs, be) = (-band(self.scale_m, s), -band(self.scale_m, e));
+        let bs = -segment_band(self.scale_m, s, e);
+        let be = bs;
         for (n, d) in self.normals.iter().zip(self.offsets) {
             let a = n.x * s.x + n.y * s.y - d;
             let b = n.x * e.x + n.y * e.y - d;
@@ -360,7 +369,8 @@ impl PolyView<'_> {
     /// (Cyrus-Beck on the end points' edge values, which the rounding band snaps to zero
     /// as in the separating-axis test).
     fn base_chord(&self, s: Point2, e: Point2) -> (f64, f64) {
-        let (bs, be) = (band(self.scale_m, s), band(self.scale_m, e));
+        let bs = segment_band(self.scale_m, s, e);
+        let be = bs;
         let snap = |g: f64, b: f64| if g.abs() <= b { 0.0 } else { g };
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         for (n, off) in self.normals.iter().zip(self.offsets) {
