@@ -9,5 +9,6 @@ mod bounding_circle;
 mod contract;
 mod edge_cases;
 mod field;
+mod issue16;
 mod paper;
 mod strategies;
