@@ -10,9 +10,12 @@
 //! - [`pipeline`]: the whole mission for a checked scenario (what `sead plan` runs): every
 //!   UAV's waypoints planned in parallel, Dubins smoothing at `r_max`, the cooperative
 //!   rendezvous, then an independent verification and a time-stepped flight simulation.
-//! - [`plan`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
-//! - [`chart`]: the mission's charts (time windows, speeds, DPL, ETA error, convergence) as
-//!   SVG text with vector-drawn labels.
+//! - [`bounds`]: the threat-free Dubins bound of a scenario (what `sead bounds` prints).
+//! - [`draw`]: SVG drawings of threats, paths, points and headings in the mission area.
+//! - [`run`]: one `sead plan` run (overrides, pipeline, report); [`report`]: the versioned
+//!   `report.json` and its schema; [`outputs`], [`trajectory`], [`chart`] and [`map`]: the
+//!   files of the output directory (summary, trajectory, charts and map as SVG with
+//!   vector-drawn labels).
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -32,11 +35,13 @@
 //! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
+pub mod bounds;
 pub mod chart;
+pub mod draw;
 pub mod error;
+pub mod map;
 pub mod outputs;
 pub mod pipeline;
-pub mod plan;
 pub mod report;
 pub mod run;
 pub mod scenario;

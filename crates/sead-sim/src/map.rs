@@ -22,7 +22,7 @@ const MARGIN_BOTTOM_PX: f64 = 60.0;
 const MARGIN_TOP_PX: f64 = 50.0;
 const MARGIN_RIGHT_PX: f64 = 20.0;
 /// Width of the legend panel, pixels.
-const LEGEND_WIDTH_PX: f64 = 230.0;
+const LEGEND_WIDTH_PX: f64 = 250.0;
 /// Width of a flown path, pixels.
 pub const PATH_WIDTH_PX: f64 = 2.2;
 const TARGET_COLOUR: &str = "#111";
@@ -42,8 +42,14 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
     let px_per_m = MAP_SIZE_PX / area.width_m().max(area.height_m());
     let pad = |px: f64| px / px_per_m;
     let frame = Frame::new(
-        Point2::new(area.min.x - pad(MARGIN_LEFT_PX), area.min.y - pad(MARGIN_BOTTOM_PX)),
-        Point2::new(area.max.x + pad(MARGIN_RIGHT_PX), area.max.y + pad(MARGIN_TOP_PX)),
+        Point2::new(
+            area.min.x - pad(MARGIN_LEFT_PX),
+            area.min.y - pad(MARGIN_BOTTOM_PX),
+        ),
+        Point2::new(
+            area.max.x + pad(MARGIN_RIGHT_PX),
+            area.max.y + pad(MARGIN_TOP_PX),
+        ),
         px_per_m,
     );
     let mut labels = Vec::new();
@@ -52,7 +58,11 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
         report.scenario.scenario.name, report.settings.planner_name, report.settings.planner.seed
     );
     let width_px = frame.width_px() + LEGEND_WIDTH_PX;
-    labels.push(Label::new(&title, width_px / 2.0, 30.0, 15.0).anchor(Anchor::Middle).to_svg());
+    labels.push(
+        Label::new(&title, width_px / 2.0, 30.0, 15.0)
+            .anchor(Anchor::Middle)
+            .to_svg(),
+    );
 
     let (x0, y0) = frame.px(area.min);
     let (x1, y1) = frame.px(area.max);
@@ -94,7 +104,11 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
             fmt_num(sx - 4.0),
             fmt_num(sy - 4.0)
         ));
-        labels.push(Label::new(&u.uav_id, sx + 7.0, sy + 15.0, 9.0).colour(colour).to_svg());
+        labels.push(
+            Label::new(&u.uav_id, sx + 7.0, sy + 15.0, 9.0)
+                .colour(colour)
+                .to_svg(),
+        );
         let (rx, ry) = frame.px(point_of(u.rendezvous));
         d = d.raw(&format!(
             "<circle class=\"rendezvous\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#fff\" stroke=\"{colour}\" stroke-width=\"1.5\"/>",
@@ -109,7 +123,11 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
                 fmt_num(mx),
                 fmt_num(my)
             ));
-            labels.push(Label::new(&text, mx + 8.0, my - 6.0, 9.0).colour(colour).to_svg());
+            labels.push(
+                Label::new(&text, mx + 8.0, my - 6.0, 9.0)
+                    .colour(colour)
+                    .to_svg(),
+            );
         }
     }
     d = scale_bar(d, &frame, area.width_m(), (x0, y0), &mut labels);
@@ -184,7 +202,10 @@ fn grid(mut d: Drawing, scenario: &ValidScenario, labels: &mut Vec<String>) -> D
         if x_m < area.min.x - 1e-6 || x_m > area.max.x + 1e-6 {
             continue;
         }
-        d = d.polyline(&[Point2::new(x_m, area.min.y), Point2::new(x_m, area.max.y)], &style);
+        d = d.polyline(
+            &[Point2::new(x_m, area.min.y), Point2::new(x_m, area.max.y)],
+            &style,
+        );
         let (x, _) = frame.px(Point2::new(x_m, area.min.y));
         labels.push(
             Label::new(&tick_text(x_km, step_km), x, bottom + 16.0, 9.0)
@@ -197,7 +218,10 @@ fn grid(mut d: Drawing, scenario: &ValidScenario, labels: &mut Vec<String>) -> D
         if y_m < area.min.y - 1e-6 || y_m > area.max.y + 1e-6 {
             continue;
         }
-        d = d.polyline(&[Point2::new(area.min.x, y_m), Point2::new(area.max.x, y_m)], &style);
+        d = d.polyline(
+            &[Point2::new(area.min.x, y_m), Point2::new(area.max.x, y_m)],
+            &style,
+        );
         let (_, y) = frame.px(Point2::new(area.min.x, y_m));
         labels.push(
             Label::new(&tick_text(y_km, step_km), left - 6.0, y + 4.5, 9.0)
@@ -267,7 +291,12 @@ fn legend(mut d: Drawing, report: &Report, panel_x: f64, labels: &mut Vec<String
         ));
         labels.push(
             Label::new(
-                &format!("{} to {} ({})", u.uav_id, u.target_id, maneuver_name(&u.maneuver)),
+                &format!(
+                    "{} to {} ({})",
+                    u.uav_id,
+                    u.target_id,
+                    maneuver_name(&u.maneuver)
+                ),
                 x + 32.0,
                 y,
                 9.0,
@@ -277,7 +306,6 @@ fn legend(mut d: Drawing, report: &Report, panel_x: f64, labels: &mut Vec<String
         y += 18.0;
     }
     y += 8.0;
-    let (cx, cy) = (fmt_num(x + 12.0), fmt_num(y - 4.0));
     d = d.raw(&format!(
         "<rect x=\"{}\" y=\"{}\" width=\"24\" height=\"12\" fill=\"{}\" stroke=\"{}\"/>",
         fmt_num(x),
@@ -288,7 +316,7 @@ fn legend(mut d: Drawing, report: &Report, panel_x: f64, labels: &mut Vec<String
     labels.push(Label::new("threat region", x + 32.0, y, 9.0).to_svg());
     y += 20.0;
     d = d.raw(&target_marker(x + 12.0, y - 4.0));
-    labels.push(Label::new("target (dashed: attack radius)", x + 32.0, y, 9.0).to_svg());
+    labels.push(Label::new("target, attack radius (dashed)", x + 32.0, y, 9.0).to_svg());
     y += 20.0;
     d = d.raw(&format!(
         "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#fff\" stroke=\"#000\" stroke-width=\"1.5\"/>\
@@ -298,20 +326,20 @@ fn legend(mut d: Drawing, report: &Report, panel_x: f64, labels: &mut Vec<String
         fmt_num(x + 4.0),
         fmt_num(y - 4.0)
     ));
-    labels.push(Label::new("rendezvous, attack heading", x + 32.0, y, 9.0).to_svg());
+    labels.push(Label::new("rendezvous and attack heading", x + 32.0, y, 9.0).to_svg());
     y += 20.0;
     d = d.raw(&format!(
         "<rect x=\"{}\" y=\"{}\" width=\"8\" height=\"8\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
         fmt_num(x + 8.0),
         fmt_num(y - 8.0)
     ));
-    labels.push(Label::new("start pose (arrow: heading)", x + 32.0, y, 9.0).to_svg());
+    labels.push(Label::new("start and heading", x + 32.0, y, 9.0).to_svg());
     y += 20.0;
     d = d.raw(&format!(
-        "<circle cx=\"{cx}\" cy=\"{}\" r=\"4\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
+        "<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
+        fmt_num(x + 12.0),
         fmt_num(y - 4.0)
     ));
-    let _ = cy;
     labels.push(Label::new("loop or detour", x + 32.0, y, 9.0).to_svg());
     d.raw("</g>")
 }

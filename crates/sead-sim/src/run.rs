@@ -24,6 +24,7 @@ use std::time::Instant;
 use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
+use crate::map::map_svg;
 use crate::outputs::{OutputFile, charts, data_files};
 use crate::pipeline::{
     MissionPlan, PipelineError, PipelineOptions, Progress, plan_mission_observed,
@@ -145,7 +146,13 @@ impl PlanRun {
 /// # Errors
 /// The report's scenario is invalid (a report edited by hand, or from another version).
 pub fn pictures(report: &Report) -> Result<Vec<OutputFile>, ValidationErrors> {
-    Ok(charts(report))
+    let scenario = report.scenario.scenario.validate()?;
+    let mut files = vec![OutputFile {
+        name: "map.svg".to_owned(),
+        contents: map_svg(report, &scenario),
+    }];
+    files.extend(charts(report));
+    Ok(files)
 }
 
 /// Plans `source` (read from `source_name`) with `overrides` applied.

@@ -5,8 +5,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod bad_input;
+mod bounding_circle;
 mod contract;
 mod edge_cases;
 mod field;
+mod issue16;
 mod paper;
 mod strategies;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use miette::{LabeledSpan, NamedSource, Report};
-use sead_sim::plan::plan as dubins_bounds;
+use sead_sim::bounds::dubins_bounds;
 use sead_sim::report::{self, Report as MissionReport};
 use sead_sim::run::pictures;
 use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario, ValidScenario};

@@ -31,12 +31,12 @@ mod verify;
 
 use std::fmt;
 
-use sead_geom::{Threat, ThreatField};
+use sead_geom::ThreatField;
 use sead_ppg::{FlyableError, PathObjective, PlanStatus, PlannerKind, PpgError};
-use sead_rendezvous::{ArrivalMode, Leg, RendezvousError, Schedule, coordinate};
+use sead_rendezvous::{Leg, RendezvousError, Schedule, coordinate};
 use sead_swarm::derive_rng;
 
-use crate::scenario::{self, ValidScenario, ValidUav};
+use crate::scenario::{ValidScenario, ValidUav};
 
 pub use plan::{UavPath, planner_config};
 pub use simulate::{Simulation, UavFlight};
@@ -240,22 +240,18 @@ pub fn plan_mission_observed(
             ),
         });
     }
-    // Each UAV's threats, inflated by its safety radius: built once, used by every stage.
-    let fields: Vec<ThreatField> = scenario
-        .uavs()
-        .iter()
-        .map(|uav| uav_field(scenario, uav))
-        .collect();
+    // Each stage tests a UAV against ValidUav::threat_field: its threats inflated by its
+    // safety radius, built once, during validation.
     observer(Progress::PlanningStarted {
         uavs: scenario.uavs().len(),
     });
-    let paths = plan::plan_paths(scenario, options.swarm_objective, &fields, observer)?;
+    let paths = plan::plan_paths(scenario, options.swarm_objective, observer)?;
     observer(Progress::Stage(Stage::Rendezvous));
-    let schedule = coordinate_arrival(scenario, &fields, &paths)?;
+    let schedule = coordinate_arrival(scenario, &paths)?;
     observer(Progress::Stage(Stage::Verification));
-    let checks = verify::verify_all(scenario, &fields, &schedule);
+    let checks = verify::verify_all(scenario, &schedule);
     observer(Progress::Stage(Stage::Simulation));
-    let simulation = simulate::simulate(scenario, &fields, &schedule, options.simulation_step_s);
+    let simulation = simulate::simulate(scenario, &schedule, options.simulation_step_s);
     Ok(MissionPlan {
         scenario_name: scenario.name().to_owned(),
         paths,
@@ -265,65 +261,40 @@ pub fn plan_mission_observed(
     })
 }
 
-/// The threats of `uav`, inflated by its safety radius.
-fn uav_field(scenario: &ValidScenario, uav: &ValidUav) -> ThreatField {
-    let threats: Vec<Threat> = scenario
-        .threats_for(uav.index)
-        .map(<[Threat]>::to_vec)
-        .unwrap_or_else(|| scenario.threats().to_vec());
-    ThreatField::new(threats)
-}
-
 /// The rendezvous stage: every UAV's leg from its flyable chain, coordinated in the arrival
 /// mode of the scenario with the stream after every UAV's planning stream.
 fn coordinate_arrival(
     scenario: &ValidScenario,
-    fields: &[ThreatField],
     paths: &[UavPath],
 ) -> Result<Schedule, PipelineError> {
     let legs = scenario
         .uavs()
         .iter()
         .zip(paths)
-        .map(|(uav, p)| {
-            Leg::from_chain(
-                uav.uav_id.clone(),
-                &p.chain,
-                uav.speed_min_mps,
-                uav.speed_max_mps,
-                uav.turn_rate_radps,
-            )
-        })
+        .map(|(uav, p)| Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe))
         .collect::<Result<Vec<_>, _>>()?;
     // Maneuvers are checked against the field of the UAV with the largest safety radius: one
     // field serves the whole team, and a larger margin is only more conservative.
     let widest = scenario
         .uavs()
         .iter()
-        .zip(fields)
         .reduce(|a, b| {
-            if b.0.safety_radius_m > a.0.safety_radius_m {
+            if b.safety_radius_m > a.safety_radius_m {
                 b
             } else {
                 a
             }
         })
-        .map(|(_, field)| field);
+        .map(ValidUav::threat_field);
     let no_threats = ThreatField::new(Vec::new());
     let rendezvous_field = widest.unwrap_or(&no_threats);
-    let mode = arrival_mode(scenario);
     let mut rng = derive_rng(scenario.planner().seed, scenario.uavs().len() as u64);
-    Ok(coordinate(&legs, &mode, rendezvous_field, &mut rng)?)
-}
-
-fn arrival_mode(scenario: &ValidScenario) -> ArrivalMode {
-    match scenario.arrival() {
-        scenario::ArrivalMode::Simultaneous => ArrivalMode::Simultaneous,
-        scenario::ArrivalMode::Offsets { .. } => ArrivalMode::Sequential {
-            offsets_s: scenario.uavs().iter().map(|u| u.arrival_offset_s).collect(),
-            reference_s: None,
-        },
-    }
+    Ok(coordinate(
+        &legs,
+        scenario.arrival(),
+        rendezvous_field,
+        &mut rng,
+    )?)
 }
 
 impl fmt::Display for MissionPlan {

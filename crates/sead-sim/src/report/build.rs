@@ -1,6 +1,6 @@
 //! Building a [`Report`] from a planned mission.
 
-use sead_geom::{Point2, Pose2, Primitive, Threat, ThreatField};
+use sead_geom::{Point2, Pose2, Primitive, ThreatField};
 use sead_ppg::PathObjective;
 use sead_rendezvous::{Maneuver, UavSchedule};
 
@@ -70,8 +70,14 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .zip(&plan.simulation.flights)
         .zip(&flights)
         .map(|(((((uav, path), sched), check), flight), samples)| {
-            let field = uav_field(input.scenario, uav);
-            uav_report(uav, path, sched, (check, flight), samples, &field)
+            uav_report(
+                uav,
+                path,
+                sched,
+                (check, flight),
+                samples,
+                uav.threat_field(),
+            )
         })
         .collect();
     let samples: usize = plan.simulation.flights.iter().map(|f| f.samples).sum();
@@ -139,15 +145,6 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
     (report, flights)
 }
 
-/// The threats of `uav`, inflated by its safety radius.
-fn uav_field(scenario: &ValidScenario, uav: &ValidUav) -> ThreatField {
-    let threats: Vec<Threat> = scenario
-        .threats_for(uav.index)
-        .map(<[Threat]>::to_vec)
-        .unwrap_or_else(|| scenario.threats().to_vec());
-    ThreatField::new(threats)
-}
-
 fn uav_report(
     uav: &ValidUav,
     path: &UavPath,
@@ -162,11 +159,11 @@ fn uav_report(
         uav_id: uav.uav_id.clone(),
         target_id: uav.target_id.clone(),
         airframe: AirframeReport {
-            speed_min_mps: uav.speed_min_mps,
-            speed_max_mps: uav.speed_max_mps,
-            turn_rate_radps: uav.turn_rate_radps,
-            r_min_m: uav.r_min_m(),
-            r_max_m: uav.r_max_m(),
+            speed_min_mps: uav.airframe.min_speed_mps(),
+            speed_max_mps: uav.airframe.max_speed_mps(),
+            turn_rate_radps: uav.airframe.turn_rate_radps(),
+            r_min_m: uav.airframe.r_min_m(),
+            r_max_m: uav.airframe.r_max_m(),
             safety_radius_m: uav.safety_radius_m,
         },
         start: uav.start.into(),
@@ -176,8 +173,8 @@ fn uav_report(
         dpl_before_m,
         dpl_after_m: sched.path.length_m(),
         time_window: TimeWindowReport {
-            t_min_s: dpl_before_m / uav.speed_max_mps,
-            t_max_s: dpl_before_m / uav.speed_min_mps,
+            t_min_s: uav.airframe.min_time_s(dpl_before_m),
+            t_max_s: uav.airframe.max_time_s(dpl_before_m),
         },
         maneuver: maneuver_report(&sched.maneuver, &original, sched.added_length_m()),
         speed_profile: vec![SpeedSection {

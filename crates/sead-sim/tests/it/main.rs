@@ -3,14 +3,17 @@
 // Helpers outside #[test] functions unwrap too: a failure there is a test failure.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod bounds;
 mod charts;
+// The `sead` binary is built only with the `cli` feature (on by default).
+#[cfg(feature = "cli")]
 mod cli;
 mod fixtures;
 mod format;
 mod invalid;
+#[cfg(feature = "cli")]
 mod outputs;
 mod pipeline;
-mod plan;
 mod props;
 mod raster;
 mod report;

@@ -58,11 +58,12 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-const FILES: [&str; 9] = [
+const FILES: [&str; 10] = [
     "report.json",
     "timings.json",
     "trajectory.csv",
     "summary.md",
+    "map.svg",
     "time-windows.svg",
     "speeds.svg",
     "dpl.svg",
@@ -70,7 +71,8 @@ const FILES: [&str; 9] = [
     "convergence.svg",
 ];
 
-const PICTURES: [&str; 5] = [
+const PICTURES: [&str; 6] = [
+    "map.svg",
     "time-windows.svg",
     "speeds.svg",
     "dpl.svg",
@@ -88,7 +90,7 @@ fn plan_writes_every_output_and_render_redraws_the_same_pictures() {
     let out = small_plan(&dir, &[], None);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
-    assert!(stdout.contains("Wrote 9 files to"), "{stdout}");
+    assert!(stdout.contains("Wrote 10 files to"), "{stdout}");
     for name in FILES {
         assert!(dir.join(name).is_file(), "{name} missing");
     }
@@ -142,7 +144,7 @@ fn the_report_is_byte_identical_on_one_and_two_threads() {
     assert!(small_plan(&two, &[], Some("2")).status.success());
     assert!(read(&one, "report.json") == read(&two, "report.json"));
     assert!(read(&one, "trajectory.csv") == read(&two, "trajectory.csv"));
-    assert!(read(&one, "time-windows.svg") == read(&two, "time-windows.svg"));
+    assert!(read(&one, "map.svg") == read(&two, "map.svg"));
 }
 
 #[test]
