@@ -28,6 +28,11 @@ pub fn uav_colour(index: usize) -> &'static str {
     PALETTE[index % PALETTE.len()]
 }
 
+/// The colours of the first `n` UAVs.
+pub fn uav_colour_list(n: usize) -> Vec<&'static str> {
+    (0..n).map(uav_colour).collect()
+}
+
 /// `value` with at most two decimals and no trailing zeros (`-0` is written `0`): the one
 /// number format of the pictures.
 pub fn fmt_num(value: f64) -> String {

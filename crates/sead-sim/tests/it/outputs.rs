@@ -101,6 +101,7 @@ fn plan_writes_every_output_and_render_redraws_the_same_pictures() {
     for name in PICTURES {
         assert_renders(&format!("plan-{name}"), &read(&dir, name));
     }
+    map_shows_the_mission(&read(&dir, "map.svg"));
 
     let again = scratch("render");
     let report_path = dir.join("report.json");
@@ -117,6 +118,42 @@ fn plan_writes_every_output_and_render_redraws_the_same_pictures() {
             "render changed {name}"
         );
     }
+}
+
+/// The map holds one flown path per UAV in its colour, one shape per threat, every target,
+/// the legend, the axis titles and the scale bar.
+fn map_shows_the_mission(map: &str) {
+    for (i, colour) in sead_sim::chart::uav_colour_list(8).iter().enumerate() {
+        let path = format!("fill=\"none\" stroke=\"{colour}\" stroke-width=\"2.2\"/>");
+        assert_eq!(map.matches(&path).count(), 1, "UAV {}", i + 1);
+    }
+    let threat_shapes = ["<circle ", "<ellipse ", "<polygon "]
+        .iter()
+        .map(|tag| {
+            map.split(tag)
+                .skip(1)
+                .filter(|rest| {
+                    rest.split('>')
+                        .next()
+                        .is_some_and(|attrs| attrs.contains("fill=\"#f4a6a6\""))
+                })
+                .count()
+        })
+        .sum::<usize>();
+    assert_eq!(threat_shapes, 20);
+    assert_eq!(map.matches("<g class=\"target\"").count(), 4 + 1);
+    for label in [
+        "x (km, east)",
+        "y (km, north)",
+        "Legend",
+        "10 km",
+        "Tar1",
+        "U8",
+    ] {
+        assert!(map.contains(&format!("data-text=\"{label}\"")), "{label}");
+    }
+    assert!(map.contains("class=\"scale-bar\""));
+    assert!(!map.contains("<text"), "the map needs no font");
 }
 
 #[test]
