@@ -14,6 +14,7 @@ use crate::chart::{
 };
 use crate::pipeline::{HEADING_TOLERANCE_RAD, POSITION_TOLERANCE_M};
 use crate::report::{ManeuverReport, Report, Timings};
+use crate::summary::seconds_text;
 use crate::trajectory::{FlightSample, trajectory_csv};
 
 /// One output file: its name in the output directory and its contents.
@@ -139,18 +140,6 @@ pub fn write_files(dir: &Path, files: &[OutputFile]) -> io::Result<()> {
         std::fs::write(dir.join(&f.name), &f.contents)?;
     }
     Ok(())
-}
-
-/// Seconds as a person reads them: `0`, `0.012`, or `1.8e-12` for what is below a
-/// millisecond.
-pub fn seconds_text(value_s: f64) -> String {
-    if value_s == 0.0 {
-        "0".to_owned()
-    } else if value_s.abs() >= 1e-3 {
-        format!("{value_s:.3}")
-    } else {
-        format!("{value_s:.1e}")
-    }
 }
 
 fn yes_no(ok: bool) -> &'static str {
@@ -281,17 +270,5 @@ fn checks_markdown(out: &mut String, report: &Report) {
             "\nClosest approach between two UAVs: {:.1} m ({} and {}, at {:.1} s).",
             c.distance_m, c.uav_a, c.uav_b, c.time_s
         );
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn seconds_read_as_numbers() {
-        assert_eq!(seconds_text(0.0), "0");
-        assert_eq!(seconds_text(0.0123), "0.012");
-        assert_eq!(seconds_text(1.8e-12), "1.8e-12");
     }
 }

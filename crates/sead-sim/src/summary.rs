@@ -78,7 +78,7 @@ impl fmt::Display for Summary<'_> {
                 o.lat_deg, o.lon_deg, o.alt_m
             )?;
         }
-        writeln!(f, "{} UAVs:", s.uavs().len())?;
+        writeln!(f, "{}:", count(s.uavs().len(), "UAV", "UAVs"))?;
         writeln!(
             f,
             "  {:<6} {:>17} {:>11} {:>9} {:>9} {:>8}  {:<21} {:<21} target",
@@ -119,7 +119,7 @@ impl fmt::Display for Summary<'_> {
                 u.target_id
             )?;
         }
-        writeln!(f, "{} targets:", s.targets().len())?;
+        writeln!(f, "{}:", count(s.targets().len(), "target", "targets"))?;
         for t in s.targets() {
             let uavs: Vec<&str> = t
                 .uav_indices
@@ -139,12 +139,12 @@ impl fmt::Display for Summary<'_> {
         let c = ThreatCounts::of(s);
         writeln!(
             f,
-            "{} threats: {} circles, {} triangles, {} ellipses, {} polygons",
-            c.total(),
-            c.circles,
-            c.triangles,
-            c.ellipses,
-            c.polygons
+            "{}: {}, {}, {}, {}",
+            count(c.total(), "threat", "threats"),
+            count(c.circles, "circle", "circles"),
+            count(c.triangles, "triangle", "triangles"),
+            count(c.ellipses, "ellipse", "ellipses"),
+            count(c.polygons, "polygon", "polygons"),
         )?;
         let p = s.planner();
         let mut planner = format!("planner: {}", p.method.name());
@@ -174,5 +174,41 @@ impl fmt::Display for Summary<'_> {
                 writeln!(f, "arrival: offsets {}", offsets.join(", "))
             }
         }
+    }
+}
+
+/// `n` and the noun in the number it takes: `1 UAV`, `0 UAVs`, `8 UAVs`.
+pub fn count(n: usize, singular: &str, plural: &str) -> String {
+    format!("{n} {}", if n == 1 { singular } else { plural })
+}
+
+/// Seconds as a person reads them: `0`, `0.012`, or `1.8e-12` for what is below a
+/// millisecond.
+pub fn seconds_text(value_s: f64) -> String {
+    if value_s == 0.0 {
+        "0".to_owned()
+    } else if value_s.abs() >= 1e-3 {
+        format!("{value_s:.3}")
+    } else {
+        format!("{value_s:.1e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seconds_read_as_numbers() {
+        assert_eq!(seconds_text(0.0), "0");
+        assert_eq!(seconds_text(0.0123), "0.012");
+        assert_eq!(seconds_text(1.8e-12), "1.8e-12");
+    }
+
+    #[test]
+    fn counts_take_the_right_number() {
+        assert_eq!(count(1, "UAV", "UAVs"), "1 UAV");
+        assert_eq!(count(0, "UAV", "UAVs"), "0 UAVs");
+        assert_eq!(count(8, "threat", "threats"), "8 threats");
     }
 }

@@ -314,7 +314,7 @@ impl fmt::Display for MissionPlan {
         for ((p, s), c) in self.paths.iter().zip(&self.schedule.uavs).zip(&self.checks) {
             writeln!(
                 f,
-                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.2} | {:.3} | {:.1e} | {} |",
+                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.2} | {:.3} | {} | {} |",
                 p.uav_id,
                 p.planner,
                 p.waypoints.len(),
@@ -324,7 +324,7 @@ impl fmt::Display for MissionPlan {
                 s.path.length_m() / 1000.0,
                 s.speed_mps,
                 s.arrival_s,
-                s.eta_error_s,
+                crate::summary::seconds_text(s.eta_error_s),
                 if c.passed() { "yes" } else { "NO" },
             )?;
         }

@@ -14,7 +14,7 @@ fn sead(args: &[&str]) -> Output {
 
 #[test]
 fn check_accepts_both_paper_fixtures_and_prints_a_summary() {
-    for (name, uavs) in [("paper-sead.ron", "8 UAVs"), ("paper-table3.ron", "1 UAVs")] {
+    for (name, uavs) in [("paper-sead.ron", "8 UAVs"), ("paper-table3.ron", "1 UAV:")] {
         let path = fixtures_dir().join("scenarios").join(name);
         let out = sead(&["check", path.to_str().unwrap()]);
         let stdout = String::from_utf8_lossy(&out.stdout);
