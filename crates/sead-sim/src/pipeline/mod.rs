@@ -107,8 +107,7 @@ pub enum PipelineError {
     /// The Dubins chain through the waypoints enters a threat.
     #[error(
         "UAV {uav_id}: the flyable (Dubins, r = {radius_m:.0} m) path through the waypoints \
-         enters a threat over {exposure_m:.1} m; try a swarm planner (it optimises the \
-         smoothed path) or more iterations"
+         enters a threat over {exposure_m:.1} m; {hint}"
     )]
     SmoothedPathEntersThreat {
         /// The UAV.
@@ -117,6 +116,8 @@ pub enum PipelineError {
         radius_m: f64,
         /// Length of the chain inside threats, metres.
         exposure_m: f64,
+        /// What to try instead, for the planner and objective used.
+        hint: &'static str,
     },
     /// The flyable path through the waypoints could not be built.
     #[error("UAV {uav_id}: no flyable path through the waypoints")]

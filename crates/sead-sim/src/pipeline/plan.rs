@@ -5,8 +5,9 @@ use rayon::prelude::*;
 use sead_dubins::DubinsChain;
 use sead_geom::Point2;
 use sead_ppg::{
-    FlyableError, PathObjective, PlanRequest, PlanStats, Planner, PlannerConfig, RrtParams,
-    RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount, build_planner, flyable_path, path,
+    FlyableError, PathObjective, PlanRequest, PlanStats, Planner, PlannerConfig, PlannerKind,
+    RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount, build_planner,
+    flyable_path, path,
 };
 use sead_swarm::derive_rng;
 
@@ -72,13 +73,14 @@ pub(super) fn plan_paths(
             kind: settings.method,
             source,
         })?;
+    let hint = rescue_hint(settings.method, swarm_objective);
     // Collect every outcome first so that the error reported is the first UAV's in scenario
     // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
     scenario
         .uavs()
         .par_iter()
         .map(|uav| {
-            let planned = plan_uav(scenario, planner.as_ref(), uav);
+            let planned = plan_uav(scenario, planner.as_ref(), uav, hint);
             observer(Progress::UavPlanned {
                 uav_id: &uav.uav_id,
                 ok: planned.is_ok(),
@@ -90,11 +92,24 @@ pub(super) fn plan_paths(
         .collect()
 }
 
+/// What to try when the smoothed path through a planner's waypoints enters a threat.
+fn rescue_hint(kind: PlannerKind, objective: PathObjective) -> &'static str {
+    match (kind.is_swarm(), objective) {
+        (true, PathObjective::Polyline) => {
+            "drop --polyline-objective (the default objective scores the smoothed path, so it \
+             stays threat-free)"
+        }
+        (true, _) => "try more iterations, a larger population or another seed",
+        (false, _) => "try a swarm planner (it optimises the smoothed path) or more iterations",
+    }
+}
+
 /// Plans one UAV: waypoints with the planner, then the flyable chain through them.
 fn plan_uav(
     scenario: &ValidScenario,
     planner: &dyn Planner,
     uav: &ValidUav,
+    hint: &'static str,
 ) -> Result<UavPath, PipelineError> {
     let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
@@ -121,6 +136,7 @@ fn plan_uav(
             uav_id: uav.uav_id.clone(),
             radius_m,
             exposure_m,
+            hint,
         },
         source => PipelineError::Path {
             uav_id: uav.uav_id.clone(),

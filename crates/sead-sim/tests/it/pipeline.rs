@@ -103,11 +103,19 @@ fn the_paper_polyline_objective_is_reported_when_smoothing_enters_a_threat() {
     };
     let two_threads = in_pool(2, || plan_mission(&paper(), &options));
     match plan_mission(&paper(), &options) {
-        Err(PipelineError::SmoothedPathEntersThreat {
-            uav_id, exposure_m, ..
-        }) => {
+        Err(e @ PipelineError::SmoothedPathEntersThreat { .. }) => {
+            let PipelineError::SmoothedPathEntersThreat {
+                uav_id, exposure_m, ..
+            } = &e
+            else {
+                unreachable!()
+            };
             assert_eq!(uav_id, "U1", "the first failing UAV in scenario order");
-            assert!(exposure_m > 0.0);
+            // The hint fits the case: a swarm planner already, so drop the polyline objective.
+            let text = e.to_string();
+            assert!(text.contains("drop --polyline-objective"), "{text}");
+            assert!(!text.contains("try a swarm planner"), "{text}");
+            assert!(*exposure_m > 0.0);
             assert!(
                 matches!(two_threads, Err(PipelineError::SmoothedPathEntersThreat { uav_id: ref u, .. }) if u == "U1"),
                 "same error on two threads"
