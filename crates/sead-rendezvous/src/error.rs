@@ -21,7 +21,7 @@ pub enum RendezvousError {
     },
     /// Two consecutive primitives do not join (position or heading jump).
     #[error(
-        "primitive {index} does not start where the previous one ends: gap {gap_m} m, heading jump {heading_jump_rad} rad"
+        "primitive {index} does not start where the previous one ends: gap {gap_m:.3} m, heading jump {heading_jump_rad:.4} rad"
     )]
     Discontinuous {
         /// Index of the primitive that does not join its predecessor.
@@ -43,7 +43,7 @@ pub enum RendezvousError {
     },
     /// An arc of the leg's path is tighter than the UAV can fly at its maximum speed.
     #[error(
-        "UAV {uav_id}: arc {index} has radius {radius_m} m, below r_max = v_max / omega = {min_radius_m} m"
+        "UAV {uav_id}: arc {index} has radius {radius_m:.1} m, below r_max = v_max / omega = {min_radius_m:.1} m"
     )]
     ArcTooTight {
         /// The UAV.
@@ -82,7 +82,7 @@ pub enum RendezvousError {
     },
     /// The UAV cannot arrive as early as required even at full speed.
     #[error(
-        "UAV {uav_id} is too slow: its minimum flight time is {min_time_s} s (D = {length_m} m at {max_speed_mps} m/s), but it must arrive at {required_s} s"
+        "UAV {uav_id} is too slow: its minimum flight time is {min_time_s:.1} s (D = {length_m:.1} m at {max_speed_mps:.1} m/s), but it must arrive at {required_s:.1} s"
     )]
     TooSlow {
         /// The UAV.
@@ -98,7 +98,8 @@ pub enum RendezvousError {
     },
     /// No loop point whose whole loop circle clears every threat was found.
     #[error(
-        "UAV {uav_id}: no loop point found after {tries} tries ({loops} loop(s) of radius {radius_m} m); every candidate circle enters a threat"
+        "UAV {uav_id}: no loop point found after {tries} tries ({loops} {} of radius {radius_m:.1} m); every candidate circle enters a threat",
+        plural(u64::from(*.loops), "loop", "loops")
     )]
     NoLoopPoint {
         /// The UAV (empty for a bare path).
@@ -112,7 +113,8 @@ pub enum RendezvousError {
     },
     /// No threat-free detour adding exactly the wanted length was found.
     #[error(
-        "UAV {uav_id}: no detour adding {extra_m} m found after {tries} tries (best |residual| {best_residual_m} m; {blocked} candidate(s) blocked by threats)"
+        "UAV {uav_id}: no detour adding {extra_m:.1} m found after {tries} tries (best |residual| {best_residual_m:.3} m; {blocked} {} blocked by threats)",
+        plural(u64::from(*.blocked), "candidate", "candidates")
     )]
     NoDetour {
         /// The UAV (empty for a bare path).
@@ -128,7 +130,7 @@ pub enum RendezvousError {
     },
     /// Loops at r_max would need more than v_max, and the paper's Eq. (22) radius at v_min
     /// is below the minimum turn radius, and no detour works either.
-    #[error("UAV {uav_id}: extra length {extra_m} m cannot be flown: {reason}")]
+    #[error("UAV {uav_id}: extra length {extra_m:.1} m cannot be flown: {reason}")]
     NoManeuver {
         /// The UAV.
         uav_id: String,
@@ -146,7 +148,9 @@ pub enum RendezvousError {
         value_m: f64,
     },
     /// A fixed-length Dubins path was asked shorter than the shortest path.
-    #[error("a Dubins path of {required_m} m was asked for, but the shortest is {shortest_m} m")]
+    #[error(
+        "a Dubins path of {required_m:.1} m was asked for, but the shortest is {shortest_m:.1} m"
+    )]
     ShorterThanShortest {
         /// Length asked for, metres.
         required_m: f64,
@@ -154,7 +158,7 @@ pub enum RendezvousError {
         shortest_m: f64,
     },
     /// A point on the path was asked outside `[0, length]`.
-    #[error("arc length {s_m} m lies outside the path [0, {length_m}] m")]
+    #[error("arc length {s_m:.1} m lies outside the path [0, {length_m:.1}] m")]
     OutsidePath {
         /// Arc length asked for, metres.
         s_m: f64,
@@ -162,7 +166,7 @@ pub enum RendezvousError {
         length_m: f64,
     },
     /// A loop count of zero, or a radius that is not positive and finite.
-    #[error("bad loop request: {loops} loop(s) of radius {radius_m} m")]
+    #[error("bad loop request: {loops} {} of radius {radius_m} m", plural(u64::from(*.loops), "loop", "loops"))]
     BadLoop {
         /// Loops asked for.
         loops: u32,
@@ -183,4 +187,9 @@ pub enum RendezvousError {
     /// The simplex search failed to start.
     #[error(transparent)]
     Swarm(#[from] SwarmError),
+}
+
+/// `singular` for one, `plural` otherwise.
+fn plural(n: u64, singular: &'static str, plural: &'static str) -> &'static str {
+    if n == 1 { singular } else { plural }
 }

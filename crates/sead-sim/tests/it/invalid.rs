@@ -132,3 +132,16 @@ fn many_problems_are_all_reported_in_file_order() {
     sorted.sort_unstable();
     assert_eq!(lines, sorted);
 }
+
+#[test]
+fn a_duplicate_uav_id_is_reported_once_without_follow_on_errors() {
+    let f = crate::fixtures_dir().join("invalid/duplicate-uav-id.ron");
+    let Err(ScenarioError::Invalid(errors)) =
+        load_file(&f).and_then(|s| s.validate().map_err(ScenarioError::from))
+    else {
+        panic!("duplicate-uav-id.ron must be invalid");
+    };
+    let text = errors.to_string();
+    assert!(text.contains("duplicate UAV id \"U1\""), "{text}");
+    assert!(!text.contains("has no rendezvous point"), "{text}");
+}

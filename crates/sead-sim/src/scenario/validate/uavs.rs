@@ -175,7 +175,10 @@ pub(super) fn check_uavs_placed(
     threats: &[Option<Threat>],
 ) {
     for (i, (u, draft)) in s.uavs.iter().zip(drafts).enumerate() {
-        if draft.assignment.is_none() {
+        // A repeated id is reported as a duplicate; its rendezvous point belongs to the
+        // first UAV of that id, so "unassigned" would be a follow-on error.
+        let repeated = s.uavs[..i].iter().any(|o| o.uav_id == u.uav_id);
+        if draft.assignment.is_none() && !repeated {
             cx.push(
                 format!("uavs[{i}].uav_id"),
                 ProblemKind::UavUnassigned {
