@@ -199,7 +199,7 @@ pub fn read_source(file: Option<&Path>) -> Result<Source, Failure> {
 impl Source {
     /// Parses the text, printing the problem when it does not parse.
     pub fn parse(&self) -> Result<Scenario, Failure> {
-        match scenario::parse_str(&self.text, &self.name) {
+        match scenario::parse_named(&self.text, &self.name) {
             Ok(s) => Ok(s),
             Err(ScenarioError::Parse(problem)) => {
                 self.show(&[&problem]);

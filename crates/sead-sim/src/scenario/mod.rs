@@ -273,18 +273,70 @@ pub fn parse_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioErro
     Ok(scenario)
 }
 
+/// Parses scenario text written in JSON (the format of `sead schema`), with the same field
+/// paths and line/column positions as [`parse_str`].
+///
+/// # Errors
+/// [`ScenarioError::Parse`] for the first syntax or type error.
+pub fn parse_json_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioError> {
+    let spans = Arc::new(SpanIndex::new(text));
+    let json_error = |e: serde_json::Error, field_path: String| {
+        let at = (e.line(), e.column());
+        let location = spans.location_at(at, at);
+        // serde_json appends " at line L column C"; the location says it already.
+        let message = e.to_string();
+        let message = message
+            .rsplit_once(" at line ")
+            .map_or(message.as_str(), |(m, _)| m)
+            .to_owned();
+        ScenarioError::Parse(Box::new(Problem::parse(
+            origin_name,
+            field_path,
+            location,
+            message,
+        )))
+    };
+    let mut de = serde_json::Deserializer::from_str(text);
+    let mut scenario: Scenario = match serde_path_to_error::deserialize(&mut de) {
+        Ok(s) => s,
+        Err(e) => {
+            let field_path = path_string(e.path());
+            return Err(json_error(e.into_inner(), field_path));
+        }
+    };
+    de.end().map_err(|e| json_error(e, String::new()))?;
+    scenario.source = SourceInfo {
+        origin_name: Some(origin_name.to_owned()),
+        spans: Some(spans.clone()),
+    };
+    Ok(scenario)
+}
+
+/// Parses scenario text by the name it goes by: JSON for a name ending in `.json` (any
+/// case), RON otherwise.
+///
+/// # Errors
+/// As [`parse_str`] or [`parse_json_str`].
+pub fn parse_named(text: &str, origin_name: &str) -> Result<Scenario, ScenarioError> {
+    if origin_name.to_ascii_lowercase().ends_with(".json") {
+        parse_json_str(text, origin_name)
+    } else {
+        parse_str(text, origin_name)
+    }
+}
+
 /// Reads and parses the scenario file at `path`.
 ///
 /// # Errors
 /// [`ScenarioError::Io`] when the file cannot be read, [`ScenarioError::Parse`] as in
-/// [`parse_str`].
+/// [`parse_named`] (JSON for a `.json` file, RON otherwise).
 pub fn load_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
     let path = path.as_ref();
     let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
         path: path.to_path_buf(),
         source,
     })?;
-    parse_str(&text, &path.display().to_string())
+    parse_named(&text, &path.display().to_string())
 }
 
 /// The embedded paper SEAD scenario, parsed (not validated).

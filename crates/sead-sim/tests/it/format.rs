@@ -208,3 +208,38 @@ fn missing_file_is_an_io_error() {
     let err = sead_sim::scenario::load_file("/nonexistent/x.ron").unwrap_err();
     assert!(matches!(err, ScenarioError::Io { .. }), "{err}");
 }
+
+#[test]
+fn json_scenarios_read_like_ron_with_lines_and_columns() {
+    use sead_sim::ScenarioError;
+    use sead_sim::scenario::{load_file, parse_named};
+
+    let dir = crate::fixtures_dir().join("scenarios");
+    let from_json = load_file(dir.join("paper-table3.json")).unwrap();
+    let from_ron = load_file(dir.join("paper-table3.ron")).unwrap();
+    assert!(from_json == from_ron, "the JSON fixture is the RON one");
+
+    // A validation problem points at the value in the JSON text.
+    let text = std::fs::read_to_string(dir.join("paper-table3.json"))
+        .unwrap()
+        .replacen("60.0,\n        80.0", "90.0,\n        80.0", 1);
+    let errors = parse_named(&text, "t.json")
+        .unwrap()
+        .validate()
+        .unwrap_err();
+    let message = errors.to_string();
+    assert!(
+        message.contains("t.json:24:26: uavs[0].speed_range_mps"),
+        "{message}"
+    );
+
+    // A syntax error has its line and column too.
+    let broken = "{\n  \"name\": \"x\",\n  \"area\": nope\n}\n";
+    match parse_named(broken, "b.json") {
+        Err(ScenarioError::Parse(p)) => {
+            let text = p.to_string();
+            assert!(text.starts_with("b.json:3:"), "{text}");
+        }
+        other => panic!("expected a parse error, got {other:?}"),
+    }
+}
