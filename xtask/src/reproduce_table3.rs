@@ -80,6 +80,10 @@ struct RunRecord {
     iterations: usize,
     time_ms: f64,
     waypoints_m: Vec<[f64; 2]>,
+    /// The swarm planners' best cost after each iteration (empty for the RRT family); not
+    /// in `runs.jsonl`, drawn in `convergence.svg`.
+    #[serde(skip)]
+    best_cost_history: Vec<f64>,
 }
 
 struct Setup {
@@ -202,6 +206,7 @@ fn run_all(
                 iterations: out.stats.iterations,
                 time_ms: out.stats.elapsed.as_secs_f64() * 1e3,
                 waypoints_m: out.waypoints.iter().map(|p| [p.x, p.y]).collect(),
+                best_cost_history: out.stats.best_cost_history.clone(),
             })
         })
         .collect()
@@ -462,11 +467,49 @@ fn write_outputs(
     )?;
     let best = best_paths(tables, *large_budget);
     svg::save(out_dir.join("fig12.svg"), &fig12(setup, &best))?;
+    std::fs::write(
+        out_dir.join("convergence.svg"),
+        convergence(&tables.paper, *runs),
+    )?;
     println!(
-        "wrote {}/{{runs.jsonl, table3.md, table3.json, fig12.svg}}",
+        "wrote {}/{{runs.jsonl, table3.md, table3.json, fig12.svg, convergence.svg}}",
         out_dir.display()
     );
     Ok(())
+}
+
+/// The mean best cost per iteration over the runs of each swarm planner (paper settings),
+/// drawn with the mission charts' code. A run that stopped early keeps its last best cost.
+fn convergence(records: &[RunRecord], runs: usize) -> String {
+    use sead_sim::chart::{ConvergenceChart, ConvergenceSeries, convergence_svg};
+    let mut by_planner: Vec<(String, Vec<&[f64]>)> = Vec::new();
+    for r in records.iter().filter(|r| !r.best_cost_history.is_empty()) {
+        match by_planner.iter_mut().find(|(name, _)| *name == r.planner) {
+            Some((_, histories)) => histories.push(&r.best_cost_history),
+            None => by_planner.push((r.planner.clone(), vec![&r.best_cost_history])),
+        }
+    }
+    let series = by_planner
+        .into_iter()
+        .map(|(label, histories)| {
+            let len = histories.iter().map(|h| h.len()).max().unwrap_or(0);
+            let best_fitness = (0..len)
+                .map(|k| {
+                    let sum: f64 = histories.iter().filter_map(|h| h.get(k).or(h.last())).sum();
+                    sum / histories.len() as f64
+                })
+                .collect();
+            ConvergenceSeries {
+                label,
+                best_fitness,
+            }
+        })
+        .collect();
+    convergence_svg(&ConvergenceChart {
+        title: format!("Swarm planners: mean best fitness per iteration over {runs} runs"),
+        y_label: "mean best fitness = length + penalty (m)".to_owned(),
+        series,
+    })
 }
 
 #[cfg(test)]
