@@ -11,6 +11,8 @@ mod reproduce_maneuvers;
 mod reproduce_table2;
 mod reproduce_table3;
 mod reproduce_table8;
+#[cfg(test)]
+mod size_checks;
 mod swarm_report;
 
 use clap::{Parser, Subcommand};

@@ -90,7 +90,7 @@ struct Setup {
     area: (Point2, Point2),
     start: sead_geom::Pose2,
     goal: sead_geom::Pose2,
-    turn_radius_m: f64,
+    r_max_m: f64,
     /// The six planners' settings at the paper's budget (the swarm planners' fitness is the
     /// paper's polyline length).
     config: PlannerConfig,
@@ -110,12 +110,7 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
     let valid = scenario.validate()?;
     let uav = valid.uavs().first().context("the scenario has no UAV")?;
     let specs = valid.threat_specs().to_vec();
-    let field = ThreatField::new(
-        valid
-            .threats_for(uav.index)
-            .unwrap_or(valid.threats())
-            .to_vec(),
-    );
+    let field = uav.threat_field().clone();
     let area = valid.area();
     let mut config = sead_sim::pipeline::planner_config(valid.planner(), PathObjective::Polyline);
     if let Some(waypoints) = args.waypoints {
@@ -135,7 +130,7 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
         area: (area.min, area.max),
         start: uav.start,
         goal: uav.goal,
-        turn_radius_m: uav.r_max_m(),
+        r_max_m: uav.r_max_m(),
         config,
     })
 }
@@ -159,7 +154,7 @@ fn run_all(
     runs: usize,
     seed: u64,
 ) -> anyhow::Result<Vec<RunRecord>> {
-    let req = PlanRequest::new(setup.start, setup.goal, &setup.field, setup.turn_radius_m);
+    let req = PlanRequest::new(setup.start, setup.goal, &setup.field, setup.r_max_m);
     let jobs: Vec<(usize, usize)> = which
         .iter()
         .flat_map(|&k| (0..runs).map(move |r| (k, r)))
@@ -327,7 +322,7 @@ fn run_tables(
         setup.start.position.y / 1e3,
         setup.goal.position.x / 1e3,
         setup.goal.position.y / 1e3,
-        setup.turn_radius_m,
+        setup.r_max_m,
         runs,
         seed,
         rayon::current_num_threads()

@@ -69,7 +69,7 @@ pub enum FlyableError {
 }
 
 /// Turns a planner's `outcome` for `req` into the path the UAV flies: prunes the waypoints
-/// as `pruning` says, smooths them into a Dubins chain at `req.turn_radius_m` and checks the
+/// as `pruning` says, smooths them into a Dubins chain at `req.r_max_m` and checks the
 /// chain exactly against `req.field`.
 ///
 /// ```
@@ -116,7 +116,7 @@ pub fn flyable_path(
     }
     if chain_intersects(field, &chain) {
         return Err(FlyableError::EntersThreat {
-            radius_m: req.turn_radius_m,
+            radius_m: req.r_max_m,
             exposure_m: chain_exposure_m(field, &chain),
         });
     }

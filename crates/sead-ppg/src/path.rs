@@ -93,7 +93,7 @@ impl SearchBox {
 
 /// The Dubins chain flown through `waypoints` (start and goal positions included, as in
 /// [`crate::PlanOutcome::waypoints`]): start pose, the paper's point-at-next headings at the
-/// middle waypoints, the request's terminal heading, radius `req.turn_radius_m` (Sec. 3).
+/// middle waypoints, the request's terminal heading, radius `req.r_max_m` (Sec. 3).
 ///
 /// # Errors
 /// [`PpgError::Dubins`] for a bad radius or a non-finite pose.
@@ -111,7 +111,7 @@ pub(crate) fn chain_through(
     } else {
         &[]
     };
-    DubinsChain::through(req.start, middle, req.goal, req.turn_radius_m, &PointAtNext)
+    DubinsChain::through(req.start, middle, req.goal, req.r_max_m, &PointAtNext)
 }
 
 /// Some primitive of `chain` enters a threat (exact).

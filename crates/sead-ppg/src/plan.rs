@@ -26,18 +26,18 @@ pub struct PlanRequest<'a> {
     /// The threats to avoid, already inflated by any safety radius.
     pub field: &'a ThreatField,
     /// Minimum turn radius at the maximal speed, `v_max / omega` (paper Eq. 2), metres.
-    pub turn_radius_m: f64,
+    pub r_max_m: f64,
 }
 
 impl<'a> PlanRequest<'a> {
     /// A request from `start` to `goal` avoiding `field` (inflated already), turning at
-    /// `turn_radius_m`.
-    pub fn new(start: Pose2, goal: Pose2, field: &'a ThreatField, turn_radius_m: f64) -> Self {
+    /// `r_max_m`.
+    pub fn new(start: Pose2, goal: Pose2, field: &'a ThreatField, r_max_m: f64) -> Self {
         Self {
             start,
             goal,
             field,
-            turn_radius_m,
+            r_max_m,
         }
     }
 
@@ -53,16 +53,16 @@ impl<'a> PlanRequest<'a> {
             ("goal.x", self.goal.position.x),
             ("goal.y", self.goal.position.y),
             ("goal.heading_rad", self.goal.heading_rad),
-            ("turn_radius_m", self.turn_radius_m),
+            ("r_max_m", self.r_max_m),
         ];
         for (what, value) in numbers {
             if !value.is_finite() {
                 return Err(PpgError::NotFinite { what, value });
             }
         }
-        if self.turn_radius_m <= 0.0 {
+        if self.r_max_m <= 0.0 {
             return Err(PpgError::BadTurnRadius {
-                radius_m: self.turn_radius_m,
+                radius_m: self.r_max_m,
             });
         }
         Ok(())

@@ -77,7 +77,7 @@ pub struct WaypointProblem<'f> {
     bounds: Vec<[f64; 2]>,
     penalty_delta: f64,
     objective: PathObjective,
-    turn_radius_m: f64,
+    r_max_m: f64,
     init_attempts: usize,
     /// [`Threat::bounding_circle`] of every threat, in field order, kept side by side for
     /// a cache-friendly prefilter that never changes a count.
@@ -91,7 +91,7 @@ impl<'f> WaypointProblem<'f> {
     /// The problem of `waypoint_count` (L >= 1) middle waypoints inside `region` (Eqs. 7-8),
     /// from `start` to `goal`, avoiding `field`.
     ///
-    /// `turn_radius_m` is used only in [`PathObjective::DubinsChain`] mode;
+    /// `r_max_m` is used only in [`PathObjective::DubinsChain`] mode;
     /// `init_attempts` bounds the work of one [`Problem::feasible_individual`] call.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
@@ -102,7 +102,7 @@ impl<'f> WaypointProblem<'f> {
         region: Aabb,
         penalty_delta: f64,
         objective: PathObjective,
-        turn_radius_m: f64,
+        r_max_m: f64,
         init_attempts: usize,
     ) -> Self {
         let mut bounds = Vec::with_capacity(2 * waypoint_count);
@@ -125,7 +125,7 @@ impl<'f> WaypointProblem<'f> {
             circles,
             penalty_delta,
             objective,
-            turn_radius_m,
+            r_max_m,
             init_attempts,
         }
     }
@@ -254,7 +254,7 @@ impl<'f> WaypointProblem<'f> {
                 let ahead = self.point(x, i + 1);
                 Pose2::at(p, (ahead.y - p.y).atan2(ahead.x - p.x))
             };
-            let leg = DubinsPath::shortest(pose, next, self.turn_radius_m).ok()?;
+            let leg = DubinsPath::shortest(pose, next, self.r_max_m).ok()?;
             length_m += leg.length_m();
             if count_hits {
                 for prim in leg.primitives_iter() {

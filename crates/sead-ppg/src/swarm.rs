@@ -226,7 +226,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                     region,
                     self.config.penalty_delta,
                     self.config.objective,
-                    req.turn_radius_m,
+                    req.r_max_m,
                     self.config.init_attempts,
                 );
                 let mut run_rng = rng_from_seed(seed);

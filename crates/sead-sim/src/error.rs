@@ -74,14 +74,9 @@ impl fmt::Display for Problem {
     }
 }
 
-impl std::error::Error for Problem {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match &self.kind {
-            ProblemKind::InvalidThreat { source } => Some(source),
-            _ => None,
-        }
-    }
-}
+// The message already holds every cause's text (a problem is one line of a report), so no
+// problem has a `source()`: an error chain would print the geometry error twice.
+impl std::error::Error for Problem {}
 
 /// Every problem found while validating one scenario (never empty).
 #[derive(Clone, Debug, PartialEq)]
@@ -192,10 +187,10 @@ pub enum ProblemKind {
         name: &'static str,
     },
     /// A threat spec cannot be built (non-positive size, sigma <= 1, bad polygon).
-    #[error("invalid threat: {source}")]
+    #[error("invalid threat: {error}")]
     InvalidThreat {
-        /// The geometry error.
-        source: GeomError,
+        /// The geometry error (its text is part of this message, so it is not a `source`).
+        error: GeomError,
     },
     /// Two UAVs or two targets share an id.
     #[error("duplicate {what} id {id:?} (first used at {first_path})")]

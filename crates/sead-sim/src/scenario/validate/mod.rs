@@ -238,8 +238,10 @@ mod tests {
         let text = SMALL.replace("(5000.0, 9500.0)]", "(5000.0, inf)]");
         let p = problems(&text);
         assert_eq!(p.len(), 1, "{p:?}");
-        assert_eq!(p[0].field_path, "threats[1].vertices_m[2][1]");
+        // sead-geom names the field and the vertex; its message gives the value.
+        assert_eq!(p[0].field_path, "threats[1].vertices_m[2]");
         assert_eq!(p[0].location.map(|l| l.line), Some(15));
+        assert!(p[0].to_string().contains("got inf"), "{}", p[0]);
     }
 
     #[test]

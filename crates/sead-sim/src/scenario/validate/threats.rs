@@ -1,7 +1,7 @@
 //! Threats step: every threat spec checked and built; and the check, used by the UAV and
 //! target steps, that a start or rendezvous point lies outside every threat.
 
-use sead_geom::{GeomError, Point2, Threat, ThreatSpec};
+use sead_geom::{Point2, Threat, ThreatSpec};
 
 use super::checker::Checker;
 use crate::error::ProblemKind;
@@ -16,72 +16,19 @@ pub(super) fn check_threats(s: &Scenario, cx: &mut Checker<'_>) -> Vec<Option<Th
         .collect()
 }
 
-/// Checks every threat spec's numbers, then builds it; the error names the field at fault.
+/// Builds one threat spec; sead-geom checks every number (finite, positive, sigma > 1, a
+/// convex polygon) and names the field at fault, which becomes the problem's path.
 fn check_threat(cx: &mut Checker<'_>, i: usize, spec: &ThreatSpec) -> Option<Threat> {
-    let path = format!("threats[{i}]");
-    let finite_ok = match spec {
-        ThreatSpec::Circle { center_m, radius_m } => {
-            let c = cx.point(&format!("{path}.center_m"), *center_m);
-            let r = cx.finite(format!("{path}.radius_m"), *radius_m);
-            c.is_some() && r.is_some()
-        }
-        ThreatSpec::Triangle {
-            center_m,
-            side_m,
-            azimuth_rad,
-        } => {
-            let c = cx.point(&format!("{path}.center_m"), *center_m);
-            let s = cx.finite(format!("{path}.side_m"), *side_m);
-            let a = cx.finite(format!("{path}.azimuth_rad"), *azimuth_rad);
-            c.is_some() && s.is_some() && a.is_some()
-        }
-        ThreatSpec::Ellipse {
-            center_m,
-            semi_minor_m,
-            axis_ratio,
-            azimuth_rad,
-        } => {
-            let c = cx.point(&format!("{path}.center_m"), *center_m);
-            let s = cx.finite(format!("{path}.semi_minor_m"), *semi_minor_m);
-            let r = cx.finite(format!("{path}.axis_ratio"), *axis_ratio);
-            let a = cx.finite(format!("{path}.azimuth_rad"), *azimuth_rad);
-            c.is_some() && s.is_some() && r.is_some() && a.is_some()
-        }
-        ThreatSpec::Polygon { vertices_m } => {
-            let mut ok = true;
-            for (k, v) in vertices_m.iter().enumerate() {
-                ok &= cx.point(&format!("{path}.vertices_m[{k}]"), *v).is_some();
-            }
-            ok
-        }
-        // A shape this version does not know: let sead-geom judge it.
-        #[allow(unreachable_patterns)]
-        _ => true,
-    };
-    if !finite_ok {
-        return None;
-    }
     match Threat::from_spec(spec) {
         Ok(t) => Some(t),
-        Err(source) => {
-            let field = match (&source, spec) {
-                (GeomError::NotPositive { .. }, ThreatSpec::Circle { .. }) => ".radius_m".into(),
-                (GeomError::NotPositive { .. }, ThreatSpec::Triangle { .. }) => ".side_m".into(),
-                (GeomError::NotPositive { .. }, ThreatSpec::Ellipse { .. }) => {
-                    ".semi_minor_m".into()
-                }
-                (GeomError::AxisRatioNotAboveOne { .. }, _) => ".axis_ratio".into(),
-                (GeomError::NotConvex { vertex_index }, _) => {
-                    format!(".vertices_m[{vertex_index}]")
-                }
-                (GeomError::TooFewVertices { .. } | GeomError::Degenerate, _) => {
-                    ".vertices_m".into()
-                }
-                _ => String::new(),
-            };
+        Err(error) => {
+            let vertex = error
+                .vertex_index()
+                .map(|k| format!("[{k}]"))
+                .unwrap_or_default();
             cx.push(
-                format!("{path}{field}"),
-                ProblemKind::InvalidThreat { source },
+                format!("threats[{i}].{}{vertex}", error.field()),
+                ProblemKind::InvalidThreat { error },
             );
             None
         }
