@@ -3,11 +3,10 @@
 
 use std::time::Instant;
 
-use rand::Rng;
 use rayon::prelude::*;
 use sead_swarm::{
     ImprovedBat, ImprovedBatParams, ImprovedPso, ImprovedPsoParams, Method, StopRules, SwarmRng,
-    rng_from_seed,
+    fork_rng,
 };
 use serde::{Deserialize, Serialize};
 
@@ -205,19 +204,16 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             WaypointCount::Fixed(l) => vec![l],
             WaypointCount::Auto { min, max } => (min..=max).collect(),
         };
-        // Draw the per-L seeds in order, then run in parallel: thread count independent.
-        // Each run's stream is `rng_from_seed(seed)`, not `sead_swarm::derive_rng`: the two
-        // derivations give different streams, and switching would change every swarm plan
-        // (the golden outputs of `sead plan` and Table 3) for no gain in independence.
-        let seeds: Vec<u64> = counts.iter().map(|_| rng.random::<u64>()).collect();
+        // Fork the per-L streams in order, then run in parallel: thread count independent.
+        let streams: Vec<SwarmRng> = counts.iter().map(|_| fork_rng(rng)).collect();
         let stop = StopRules {
             max_iterations: Some(self.config.max_iterations),
             ..StopRules::default()
         };
         let runs: Vec<Result<Run, PpgError>> = counts
             .par_iter()
-            .zip(seeds.par_iter())
-            .map(|(&l, &seed)| {
+            .zip(streams.into_par_iter())
+            .map(|(&l, mut run_rng)| {
                 let problem = WaypointProblem::new(
                     field,
                     req.start,
@@ -229,7 +225,6 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                     req.r_max_m,
                     self.config.init_attempts,
                 );
-                let mut run_rng = rng_from_seed(seed);
                 let result = sead_swarm::minimize(&problem, &self.method, &stop, &mut run_rng)?;
                 let fitness = problem.terms(&result.best_x).fitness;
                 Ok(Run {

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use rand::Rng;
 use sead_geom::{Pose2, Primitive, ThreatField};
-use sead_swarm::rng_from_seed;
+use sead_swarm::{SwarmRng, fork_rng};
 use serde::{Deserialize, Serialize};
 
 use crate::maneuver::{DetourParams, Lengthened, PathChange, insert_detour, insert_loops};
@@ -505,10 +505,9 @@ pub fn coordinate<R: Rng + ?Sized>(
 /// and `params.reference_s` ([`target_times_s`]; Eq. 19 for simultaneous arrival), then
 /// [`arrive_at`] for every UAV.
 ///
-/// Randomness: one 64-bit seed per UAV is drawn from `rng` first, in leg order, and each
-/// UAV's search uses its own stream [`rng_from_seed`]`(seed)`, so a UAV's result does not
-/// depend on how many tries another UAV needed. (Not `derive_rng(seed, i)`: that would be
-/// a different stream, and change every published schedule.)
+/// Randomness: one stream per UAV is forked from `rng` first, in leg order
+/// ([`sead_swarm::fork_rng`]), and each UAV's search uses its own, so a UAV's result does not
+/// depend on how many tries another UAV needed.
 ///
 /// # Errors
 /// [`RendezvousError::NoLegs`], the mode errors of [`target_times_s`], and the first UAV's
@@ -522,15 +521,12 @@ pub fn coordinate_with<R: Rng + ?Sized>(
 ) -> Result<Schedule, RendezvousError> {
     params.check()?;
     let (reference_s, targets) = target_times_s(legs, mode, params.reference_s)?;
-    let seeds: Vec<u64> = legs.iter().map(|_| rng.random::<u64>()).collect();
+    let streams: Vec<SwarmRng> = legs.iter().map(|_| fork_rng(rng)).collect();
     let uavs = legs
         .iter()
         .zip(&targets)
-        .zip(seeds)
-        .map(|((leg, &t), seed)| {
-            let mut uav_rng = rng_from_seed(seed);
-            arrive_at(leg, t, field, params, &mut uav_rng)
-        })
+        .zip(streams)
+        .map(|((leg, &t), mut uav_rng)| arrive_at(leg, t, field, params, &mut uav_rng))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Schedule { reference_s, uavs })
 }

@@ -98,7 +98,7 @@ pub use pso::{
     Boundary, DEFAULT_FEASIBLE_FRACTION, DEFAULT_PSO_POPULATION, ImprovedPso, ImprovedPsoParams,
     Pso, PsoParams, PsoState,
 };
-pub use rng::{SwarmRng, derive_rng, rng_from_seed};
+pub use rng::{SwarmRng, derive_rng, fork_rng, rng_from_seed};
 pub use runner::{
     Evaluator, Method, Observation, Parallelism, Progress, RunResult, Runner, StopReason,
     StopRules, minimize,

@@ -17,6 +17,24 @@ pub fn rng_from_seed(seed: u64) -> SwarmRng {
     SwarmRng::seed_from_u64(seed)
 }
 
+/// A child stream forked from `parent`: one 64-bit draw of `parent` seeds it
+/// ([`rng_from_seed`]). The way to hand independent streams to work that may run in
+/// parallel: fork them in a fixed order first, then use them in any order or on any thread,
+/// and each result depends only on its own stream. (Where a master seed and an index are
+/// at hand instead of a generator, use [`derive_rng`].)
+///
+/// ```
+/// let mut parent = sead_swarm::rng_from_seed(3);
+/// let mut again = sead_swarm::rng_from_seed(3);
+/// let a: Vec<_> = (0..3).map(|_| sead_swarm::fork_rng(&mut parent)).collect();
+/// let b: Vec<_> = (0..3).map(|_| sead_swarm::fork_rng(&mut again)).collect();
+/// assert_eq!(a, b);
+/// assert_ne!(a[0], a[1]);
+/// ```
+pub fn fork_rng<R: Rng + ?Sized>(parent: &mut R) -> SwarmRng {
+    rng_from_seed(parent.random())
+}
+
 /// An independent stream `stream` derived from `master_seed` (one per run, per UAV, ...).
 ///
 /// Both the PCG state and its stream selector are derived with SplitMix64 from
