@@ -17,6 +17,9 @@
 //!   [`build_planner`] builds any of them from one [`PlannerConfig`].
 //! - [`flyable_path`] turns an outcome into the path a UAV flies: waypoints (pruned for the
 //!   RRT family) and their Dubins chain, checked exactly against the threats.
+//! - [`reference`]: the exact shortest threat-free path ([`shortest_path`], [`ReferencePlanner`]),
+//!   tangent segments and arcs around circles and rounded polygons, a certified bracket for
+//!   ellipses: the optimum the other planners are measured against.
 //! - [`path`] has the shared checks: exact polyline exposure, Dubins smoothing
 //!   ([`path::smooth`]) and chain exposure, and a sound disconnection test.
 //!
@@ -59,6 +62,7 @@ mod kind;
 pub mod path;
 mod plan;
 mod problem;
+pub mod reference;
 mod rrt;
 mod swarm;
 
@@ -73,5 +77,9 @@ pub use kind::{PlannerConfig, PlannerKind, build_planner};
 pub use path::SearchBox;
 pub use plan::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStats, PlanStatus, Planner};
 pub use problem::{FitnessTerms, PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
+pub use reference::{
+    ReferenceError, ReferenceOptions, ReferencePath, ReferencePlanner, ReferenceStats,
+    shortest_path,
+};
 pub use rrt::{BiRrt, Rrt, RrtParams, RrtStar, RrtStarParams, SasParams, SasRrt};
 pub use swarm::{SwarmPlanner, SwarmPlannerConfig, WaypointCount, ibats_ppg, ipso_ppg};

@@ -9,3 +9,4 @@ mod fitness;
 mod flyable;
 mod infeasible;
 mod planners;
+mod reference;
