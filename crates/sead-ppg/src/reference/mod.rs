@@ -55,11 +55,20 @@
 //! # Complexity
 //!
 //! With `n` discs in all (one per circle, one per polygon vertex, N per ellipse) and `k`
-//! obstacles, entering a disc costs O(n) tangent computations and yields O(k) nodes; the
-//! search enters the discs whose nodes it reaches within the optimum's A* ellipse, `e`
-//! of them, so O(e n) geometry, O(e k log(e k)) queue work and one exact broad-phase query
-//! per edge taken out of the queue. Worst case O(n^2) nodes; on the benchmarks only a
-//! fraction of the discs is ever entered.
+//! obstacles, entering a disc costs O(n) tangent computations (cone tests by cross
+//! products, an angle only for the kept ends) and yields O(k) nodes; the search enters the
+//! `e` discs it reaches inside the optimum's A* ellipse: O(e n) geometry, O(e k log(e k))
+//! queue work and one exact broad-phase query per edge taken out of the queue (segments
+//! are queried in pieces of at most 1 km, so a long diagonal's box does not pull in the
+//! whole field). Worst case O(n^2) nodes.
+//!
+//! Measured (`cargo bench -p sead-ppg --bench reference`, 2-core machine): the 20-threat
+//! field about 0.1 ms without ellipses and about 0.7 ms with them (two runs over 32-gons);
+//! on 2 000 threats the graph is the cost: about 2 500 discs entered, 2.9 million nodes and
+//! 2.4 million exact edge checks, several seconds. The time goes to tangent generation
+//! (O(e n)), the certified arc-against-polygon queries and the queue; a visibility-culled
+//! tangent generation (only obstacles not hidden behind nearer ones) is what would bring
+//! it down.
 //!
 //! ```
 //! use sead_geom::{Aabb, Point2, ThreatField, ThreatSpec};

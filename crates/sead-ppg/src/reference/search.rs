@@ -18,6 +18,9 @@ use super::surrogate::{Disc, Surrogate};
 
 const NONE: u32 = u32::MAX;
 
+/// Longest piece of a segment given to the field's broad phase at once, metres.
+const SEGMENT_PIECE_M: f64 = 1_000.0;
+
 /// A tangent point. List nodes (generated when their disc is entered) carry the other end
 /// of their tangent segment; that end becomes a node of its own only when the segment is
 /// taken.
@@ -156,6 +159,8 @@ impl<'s> Search<'s> {
             obstacle: usize::MAX,
             cone_start_rad: 0.0,
             cone_width_rad: TAU,
+            cone_first: Vec2::new(1.0, 0.0),
+            cone_last: Vec2::new(1.0, 0.0),
         };
         let start_disc = discs.len() as u32;
         discs.push(point_disc(start));
@@ -204,26 +209,26 @@ impl<'s> Search<'s> {
         common_tangents(da, db, |n, s_b| {
             let na = -n;
             let nb = n * -s_b;
-            let rel_a = if da.radius_m > 0.0 {
-                da.relative_angle(na.angle())
-            } else {
-                0.0
-            };
-            let rel_b = if db.radius_m > 0.0 {
-                db.relative_angle(nb.angle())
-            } else {
-                0.0
-            };
-            if da.in_cone(rel_a) && db.in_cone(rel_b) {
-                out.push(Node {
-                    disc: a,
-                    rel: rel_a,
-                    point: da.center + na * da.radius_m,
-                    partner_disc: b,
-                    partner_rel: rel_b,
-                    partner_point: db.center + nb * db.radius_m,
-                });
+            // Cone tests by cross products first: most tangents to a polygon's corners
+            // fail them, and only the kept ones need an angle.
+            if !(db.normal_in_cone(nb) && da.normal_in_cone(na)) {
+                return;
             }
+            let angle = |d: &Disc, u: Vec2| {
+                if d.radius_m > 0.0 {
+                    d.relative_angle(u.angle())
+                } else {
+                    0.0
+                }
+            };
+            out.push(Node {
+                disc: a,
+                rel: angle(da, na),
+                point: da.center + na * da.radius_m,
+                partner_disc: b,
+                partner_rel: angle(db, nb),
+                partner_point: db.center + nb * db.radius_m,
+            });
         });
     }
 
@@ -269,7 +274,31 @@ impl<'s> Search<'s> {
             && bb.min.y >= self.area.min.y
             && bb.max.x <= self.area.max.x
             && bb.max.y <= self.area.max.y;
-        inside && !self.field.intersects(&prim)
+        if !inside {
+            return false;
+        }
+        match prim {
+            // The broad phase tests boxes: a long diagonal segment's box holds most of the
+            // field, so it is queried in pieces (the union is the segment, so it is free
+            // exactly when every piece is).
+            Primitive::Segment(seg) if seg.length_m() > SEGMENT_PIECE_M => {
+                let pieces = (seg.length_m() / SEGMENT_PIECE_M).ceil();
+                let mut from = seg.start;
+                for k in 1..=pieces as usize {
+                    let to = if k == pieces as usize {
+                        seg.end
+                    } else {
+                        seg.start.lerp(seg.end, k as f64 / pieces)
+                    };
+                    if self.field.intersects(&Segment::new(from, to).into()) {
+                        return false;
+                    }
+                    from = to;
+                }
+                true
+            }
+            _ => !self.field.intersects(&prim),
+        }
     }
 
     fn arc_of(&self, from: u32, sweep_rad: f64) -> Arc {

@@ -32,6 +32,9 @@ pub(crate) struct Disc {
     /// circle has width `TAU`.
     pub cone_start_rad: f64,
     pub cone_width_rad: f64,
+    /// Unit normals at the cone's two ends (unused for a full circle).
+    pub cone_first: Vec2,
+    pub cone_last: Vec2,
 }
 
 impl Disc {
@@ -51,10 +54,12 @@ impl Disc {
         }
     }
 
-    /// `rel` (from [`Disc::relative_angle`]) lies in the closed normal cone, with a
-    /// tolerance of `1e-12` rad so that a line along an edge is kept at both its corners.
-    pub fn in_cone(&self, rel: f64) -> bool {
-        self.is_full() || (rel >= -1e-12 && rel <= self.cone_width_rad + 1e-12)
+    /// The unit outward normal `u` lies in the closed normal cone (width below pi), with a
+    /// tolerance of `1e-12` so that a line along an edge is kept at both its corners; no
+    /// trigonometry.
+    #[inline]
+    pub fn normal_in_cone(&self, u: Vec2) -> bool {
+        self.is_full() || (self.cone_first.cross(u) >= -1e-12 && u.cross(self.cone_last) >= -1e-12)
     }
 }
 
@@ -216,6 +221,8 @@ fn push_discs(threat: &Threat, obstacle: usize, slack_m: f64, discs: &mut Vec<Di
                 obstacle,
                 cone_start_rad: 0.0,
                 cone_width_rad: TAU,
+                cone_first: Vec2::new(1.0, 0.0),
+                cone_last: Vec2::new(1.0, 0.0),
             });
             false
         }
@@ -225,8 +232,13 @@ fn push_discs(threat: &Threat, obstacle: usize, slack_m: f64, discs: &mut Vec<Di
                 let prev = v[j] - v[(j + n - 1) % n];
                 let next = v[(j + 1) % n] - v[j];
                 // Outward normals of a counter-clockwise polygon's edges: (e.y, -e.x).
-                let start = Vec2::new(prev.y, -prev.x).angle();
-                let end = Vec2::new(next.y, -next.x).angle();
+                let first = Vec2::new(prev.y, -prev.x)
+                    .normalized()
+                    .unwrap_or(Vec2::ZERO);
+                let last = Vec2::new(next.y, -next.x)
+                    .normalized()
+                    .unwrap_or(Vec2::ZERO);
+                let (start, end) = (first.angle(), last.angle());
                 let width = sead_geom::angle::wrap_to_2pi(end - start).min(PI);
                 discs.push(Disc {
                     center: v[j],
@@ -234,6 +246,8 @@ fn push_discs(threat: &Threat, obstacle: usize, slack_m: f64, discs: &mut Vec<Di
                     obstacle,
                     cone_start_rad: start,
                     cone_width_rad: width,
+                    cone_first: first,
+                    cone_last: last,
                 });
             }
             true
