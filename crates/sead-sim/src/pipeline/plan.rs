@@ -3,7 +3,7 @@
 
 use rayon::prelude::*;
 use sead_dubins::DubinsChain;
-use sead_geom::{Point2, ThreatField};
+use sead_geom::Point2;
 use sead_ppg::{
     FlyableError, PathObjective, PlanRequest, PlanStats, Planner, PlannerConfig, RrtParams,
     RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount, build_planner, flyable_path, path,
@@ -59,11 +59,10 @@ pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective
     }
 }
 
-/// Plans every UAV in parallel against its field (`fields[i]` for UAV `i`).
+/// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]).
 pub(super) fn plan_paths(
     scenario: &ValidScenario,
     swarm_objective: PathObjective,
-    fields: &[ThreatField],
 ) -> Result<Vec<UavPath>, PipelineError> {
     let settings = scenario.planner();
     // Planners are immutable and Sync: one serves every UAV.
@@ -77,8 +76,7 @@ pub(super) fn plan_paths(
     scenario
         .uavs()
         .par_iter()
-        .zip(fields)
-        .map(|(uav, field)| plan_uav(scenario, planner.as_ref(), field, uav))
+        .map(|uav| plan_uav(scenario, planner.as_ref(), uav))
         .collect::<Vec<_>>()
         .into_iter()
         .collect()
@@ -88,12 +86,11 @@ pub(super) fn plan_paths(
 fn plan_uav(
     scenario: &ValidScenario,
     planner: &dyn Planner,
-    field: &ThreatField,
     uav: &ValidUav,
 ) -> Result<UavPath, PipelineError> {
     let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
-    let request = PlanRequest::new(uav.start, uav.goal, field, r_max_m);
+    let request = PlanRequest::new(uav.start, uav.goal, uav.threat_field(), r_max_m);
     let mut rng = derive_rng(scenario.planner().seed, uav.index as u64);
     let outcome = planner
         .plan(&request, &mut rng)

@@ -1,7 +1,7 @@
 //! The simulation stage: a time-stepped flight of the team, checked with the point test alone.
 
 use rayon::prelude::*;
-use sead_geom::{Point2, Primitive, ThreatField};
+use sead_geom::{Point2, Primitive};
 use sead_rendezvous::Schedule;
 
 use crate::scenario::ValidScenario;
@@ -46,12 +46,7 @@ fn position_at(prims: &[Primitive], starts_m: &[f64], cursor: &mut usize, s_m: f
 }
 
 /// Flies every UAV at its scheduled speed with a fixed time step.
-pub(super) fn simulate(
-    scenario: &ValidScenario,
-    fields: &[ThreatField],
-    schedule: &Schedule,
-    step_s: f64,
-) -> Simulation {
+pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simulation {
     let tracks: Vec<Vec<Point2>> = schedule
         .uavs
         .par_iter()
@@ -79,8 +74,8 @@ pub(super) fn simulate(
         .iter()
         .zip(&schedule.uavs)
         .zip(&tracks)
-        .zip(fields)
-        .map(|(((uav, s), track), field)| {
+        .map(|((uav, s), track)| {
+            let field = uav.threat_field();
             let mut samples_in_threat = 0;
             let mut min_clearance_m = f64::INFINITY;
             for &p in track {

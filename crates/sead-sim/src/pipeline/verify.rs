@@ -43,18 +43,14 @@ impl UavCheck {
     }
 }
 
-/// Checks every UAV's scheduled path against its field (`fields[i]` for UAV `i`).
-pub(super) fn verify_all(
-    scenario: &ValidScenario,
-    fields: &[ThreatField],
-    schedule: &Schedule,
-) -> Vec<UavCheck> {
+/// Checks every UAV's scheduled path against its threat field ([`ValidUav::threat_field`]).
+pub(super) fn verify_all(scenario: &ValidScenario, schedule: &Schedule) -> Vec<UavCheck> {
     scenario
         .uavs()
         .iter()
         .zip(&schedule.uavs)
-        .zip(fields)
-        .map(|((uav, s), field)| {
+        .map(|(uav, s)| {
+            let field = uav.threat_field();
             verify(uav, field, s.primitives(), s.speed_mps, s.target_arrival_s)
         })
         .collect()
@@ -99,8 +95,8 @@ fn verify(
         end_error_m,
         end_heading_error_rad,
         exposure_m,
-        speed_in_range: (uav.speed_min_mps..=uav.speed_max_mps).contains(&speed_mps),
-        turn_radius_slack_m: min_radius_m - speed_mps / uav.turn_rate_radps,
+        speed_in_range: uav.airframe.allows_speed(speed_mps),
+        turn_radius_slack_m: min_radius_m - uav.airframe.radius_at(speed_mps),
         arrival_error_s: (length_m / speed_mps - target_arrival_s).abs(),
     }
 }
