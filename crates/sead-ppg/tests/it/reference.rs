@@ -345,8 +345,10 @@ fn threats() -> impl Strategy<Value = (Vec<ThreatSpec>, f64)> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 
-    /// Never longer than a dense-grid path, never shorter than the straight line, threat
-    /// free, and the lower bound below it.
+    /// Never longer than a dense-grid path (a feasible polyline found independently),
+    /// never shorter than the straight line, threat free (so never shorter than the
+    /// optimum), and the lower bound below it. (The grid is not compared the other way:
+    /// it cannot pass gaps narrower than its spacing, which the reference takes.)
     #[test]
     fn reference_against_a_dense_grid((specs, margin) in threats()) {
         let field = ThreatField::from_specs(&specs, margin).unwrap();
@@ -360,8 +362,6 @@ proptest! {
                 prop_assert!(p.length_m >= s.distance(g) - 1e-9);
                 if let Some(grid) = grid {
                     prop_assert!(p.length_m <= grid + 1e-6, "{} > grid {grid}", p.length_m);
-                    // A 16-connected grid is within ~2 % of Euclidean, plus the snapping.
-                    prop_assert!(grid <= 1.03 * p.lower_bound_m + 800.0, "grid {grid} vs {}", p.lower_bound_m);
                 }
             }
             Err(e) => prop_assert!(grid.is_none(), "{e} but the grid found {grid:?}"),
@@ -407,4 +407,32 @@ proptest! {
             assert_valid(&field, p);
         }
     }
+}
+
+#[test]
+fn the_planner_returns_a_threat_free_polyline_just_above_the_reference() {
+    let field = crate::common::crossing_field();
+    let req = PlanRequest::new(
+        crate::common::crossing_start(),
+        crate::common::crossing_goal(),
+        &field,
+        300.0,
+    );
+    let planner = ReferencePlanner::default();
+    let reference = planner.reference(&req).unwrap();
+    assert_valid(&field, &reference);
+    let out = planner
+        .plan(&req, &mut sead_swarm::rng_from_seed(0))
+        .unwrap();
+    assert!(out.status.is_exact());
+    assert!(!path::polyline_intersects(&field, &out.waypoints));
+    assert!(out.stats.length_m >= reference.lower_bound_m);
+    assert!(out.stats.length_m < reference.length_m * 1.01);
+    // The Dubins waypoints run from start to goal through the tangent points.
+    let w = reference.waypoints();
+    assert_eq!(w.first(), Some(&req.start.position));
+    assert_eq!(w.last(), Some(&req.goal.position));
+    assert!(path::polyline_length_m(&w) <= reference.length_m + 1e-6);
+    // Deterministic.
+    assert_eq!(planner.reference(&req).unwrap(), reference);
 }
