@@ -17,7 +17,7 @@
 //!   [`build_planner`] builds any of them from one [`PlannerConfig`].
 //! - [`flyable_path`] turns an outcome into the path a UAV flies: waypoints (pruned for the
 //!   RRT family) and their Dubins chain, checked exactly against the threats.
-//! - [`reference`]: the exact shortest threat-free path ([`shortest_path`], [`ReferencePlanner`]),
+//! - [`reference`](mod@reference): the exact shortest threat-free path ([`shortest_path`], [`ReferencePlanner`]),
 //!   tangent segments and arcs around circles and rounded polygons, a certified bracket for
 //!   ellipses: the optimum the other planners are measured against.
 //! - [`path`] has the shared checks: exact polyline exposure, Dubins smoothing
