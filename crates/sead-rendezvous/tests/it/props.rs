@@ -6,8 +6,8 @@ use proptest::prelude::*;
 use sead_dubins::Airframe;
 use sead_geom::{Pose2, Primitive, ThreatField, ThreatSpec};
 use sead_rendezvous::{
-    ArrivalMode, DetourParams, Leg, Maneuver, RendezvousParams, Schedule, arrive_at, coordinate,
-    fixed_length_dubins, paper, rng_from_seed,
+    ArrivalMode, DetourParams, Leg, Maneuver, RendezvousError, RendezvousParams, Schedule,
+    arrive_at, coordinate, fixed_length_dubins, paper, rng_from_seed,
 };
 
 /// (length, airframe) of a random UAV.
@@ -150,7 +150,15 @@ proptest! {
         let field = ThreatField::from_specs(&specs, 0.0).unwrap();
         let clear = legs.iter().all(|l| l.path().primitives().iter().all(|p: &Primitive| !field.intersects(p)));
         prop_assume!(clear);
-        let s = coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng_from_seed(seed)).unwrap();
+        let s = match coordinate(&legs, &ArrivalMode::Simultaneous, &field, &mut rng_from_seed(seed)) {
+            Ok(s) => s,
+            // Every candidate blocked by the discs is a typed answer, not a safety failure:
+            // this property is about what is flown. (Among crowded discs a detour is not
+            // guaranteed to exist; CI once drew such a case, with all 64 candidates blocked.)
+            Err(RendezvousError::NoDetour { blocked, .. }) if blocked > 0 => return Ok(()),
+            Err(RendezvousError::NoLoopPoint { .. }) => return Ok(()),
+            Err(e) => return Err(TestCaseError::fail(e.to_string())),
+        };
         check_schedule(&legs, &s, &field)?;
         for u in &s.uavs {
             prop_assert!(u.path.primitives().iter().all(|p| !field.intersects(p)));
