@@ -137,13 +137,7 @@ impl Svg {
 
     /// A polyline through `points`.
     pub fn polyline(&mut self, points: &[(f64, f64)], style: &Style<'_>, extra: &str) {
-        let mut pts = String::new();
-        for (k, &(x, y)) in points.iter().enumerate() {
-            if k > 0 {
-                pts.push(' ');
-            }
-            let _ = write!(pts, "{},{}", fmt_num(x), fmt_num(y));
-        }
+        let pts = points_attr(points);
         let _ = writeln!(
             self.out,
             "<polyline{} points=\"{pts}\"{}{extra}/>",
@@ -154,13 +148,7 @@ impl Svg {
 
     /// A closed polygon through `points`.
     pub fn polygon(&mut self, points: &[(f64, f64)], style: &Style<'_>, extra: &str) {
-        let mut pts = String::new();
-        for (k, &(x, y)) in points.iter().enumerate() {
-            if k > 0 {
-                pts.push(' ');
-            }
-            let _ = write!(pts, "{},{}", fmt_num(x), fmt_num(y));
-        }
+        let pts = points_attr(points);
         let _ = writeln!(
             self.out,
             "<polygon{} points=\"{pts}\"{}{extra}/>",
@@ -372,6 +360,18 @@ pub fn tick_text(value: f64, step: f64) -> String {
     } else {
         s
     }
+}
+
+/// `points` as an SVG `points` attribute value: `x,y` pairs separated by spaces.
+fn points_attr(points: &[(f64, f64)]) -> String {
+    let mut pts = String::new();
+    for (k, &(x, y)) in points.iter().enumerate() {
+        if k > 0 {
+            pts.push(' ');
+        }
+        let _ = write!(pts, "{},{}", fmt_num(x), fmt_num(y));
+    }
+    pts
 }
 
 #[cfg(test)]
