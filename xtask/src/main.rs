@@ -5,6 +5,7 @@
 
 mod ci;
 mod golden;
+mod loaders;
 #[cfg(test)]
 mod repo_checks;
 mod reproduce_maneuvers;
@@ -33,6 +34,8 @@ enum Task {
     Ci(ci::Args),
     /// Compare `sead plan` and the paper reproductions with fixtures/golden/ (`--bless` rewrites them).
     Golden(golden::Args),
+    /// Load sead's exports (.plan, QGC WPL, GeoJSON, KML) with pymavlink, MAVSDK, geojson, fastkml.
+    Loaders(loaders::Args),
     /// Print the paper's Table 2 (six Dubins words, corrected) and the Sec. 3.2 chain example.
     ReproduceTable2(reproduce_table2::Args),
     /// Run the six planners of Table 3 on the Sec. 6.1 scenario; print tables, write JSON and SVG.
@@ -49,6 +52,7 @@ fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Ci(args) => ci::run(args),
         Task::Golden(args) => golden::run(args),
+        Task::Loaders(args) => loaders::run_task(args),
         Task::ReproduceTable2(args) => reproduce_table2::run(args),
         Task::ReproduceTable3(args) => reproduce_table3::run(args),
         Task::ReproduceManeuvers(args) => reproduce_maneuvers::run(args),

@@ -174,14 +174,14 @@ pub enum ProblemKind {
         /// Upper speed, m/s.
         v_max_mps: f64,
     },
-    /// A heading is missing: give `<name>_deg` or `<name>_rad`.
-    #[error("no heading: give {name}_deg or {name}_rad")]
+    /// A heading is missing: give `<name>_deg`, `<name>_rad` or `<name>_compass_deg`.
+    #[error("no heading: give {name}_deg, {name}_rad or {name}_compass_deg")]
     HeadingMissing {
         /// The heading's base name (`heading`, `attack_heading`).
         name: &'static str,
     },
-    /// A heading is given twice, in degrees and in radians.
-    #[error("heading given twice: give only one of {name}_deg and {name}_rad")]
+    /// A heading is given more than once (two of degrees, radians, compass degrees).
+    #[error("heading given twice: give only one of {name}_deg, {name}_rad and {name}_compass_deg")]
     HeadingTwice {
         /// The heading's base name.
         name: &'static str,

@@ -65,6 +65,19 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Write mission files for ground stations and maps from a report whose scenario has a
+    /// geodetic `origin`: QGroundControl `.plan` and `QGC WPL 110` per UAV, GeoJSON, KML.
+    #[command(after_help = EXIT_CODES)]
+    Export {
+        /// The report (`report.json` written by `sead plan`).
+        report: PathBuf,
+        /// The formats, repeatable (default: all).
+        #[arg(long, value_enum)]
+        format: Vec<cli::export::ExportFormatArg>,
+        /// Where to write the files (default: the report's directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// Print each UAV's threat-free Dubins bound and flight-time window (no planning).
     Bounds {
         /// The scenario file (RON or JSON); omit for the embedded paper scenario.

@@ -8,10 +8,12 @@ use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
 
+use crate::ValidationErrors;
 use crate::chart::{
     ConvergenceChart, ConvergenceSeries, DplBar, EtaErrorBar, SpeedBar, TimeWindow,
     convergence_svg, dpl_svg, eta_error_svg, speeds_svg, time_windows_svg,
 };
+use crate::export::{ExportError, ExportFormat, export_files};
 use crate::pipeline::{HEADING_TOLERANCE_RAD, POSITION_TOLERANCE_M};
 use crate::report::{ManeuverReport, Report, Timings};
 use crate::summary::seconds_text;
@@ -128,6 +130,19 @@ pub fn data_files(
         OutputFile::new("trajectory.csv", csv),
         OutputFile::new("summary.md", summary_markdown(report)),
     ]
+}
+
+/// The exports of `report` in every format ([`crate::export`]) when its scenario has a
+/// geodetic origin, none otherwise: what `sead plan` adds to its output directory.
+///
+/// # Errors
+/// The report's scenario does not validate.
+pub fn geodetic_exports(report: &Report) -> Result<Vec<OutputFile>, ValidationErrors> {
+    match export_files(report, &ExportFormat::ALL) {
+        Ok(files) => Ok(files),
+        Err(ExportError::NoOrigin) => Ok(Vec::new()),
+        Err(ExportError::Invalid(e)) => Err(e),
+    }
 }
 
 /// Writes `files` into `dir`, creating it (and its parents) when missing.

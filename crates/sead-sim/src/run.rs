@@ -25,7 +25,7 @@ use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
 use crate::map::map_svg;
-use crate::outputs::{OutputFile, charts, data_files};
+use crate::outputs::{OutputFile, charts, data_files, geodetic_exports};
 use crate::pipeline::{
     MissionPlan, PipelineError, PipelineOptions, Progress, plan_mission_observed,
 };
@@ -137,6 +137,7 @@ impl PlanRun {
     pub fn output_files(&self) -> Result<Vec<OutputFile>, ValidationErrors> {
         let mut files = data_files(&self.report, &self.timings, &self.flights);
         files.extend(pictures(&self.report)?);
+        files.extend(geodetic_exports(&self.report)?);
         Ok(files)
     }
 }

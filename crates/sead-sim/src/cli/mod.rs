@@ -1,6 +1,7 @@
 //! The commands of the `sead` binary: reading scenarios with readable errors, the exit
 //! codes, logging, and each subcommand.
 
+pub mod export;
 mod plan;
 
 use std::io::IsTerminal;
@@ -73,6 +74,11 @@ pub fn run(command: Command, quiet: bool) -> ExitCode {
         Command::Plan(args) => plan::plan(&args, quiet),
         Command::Render { report, out } => render(&report, out.as_deref(), quiet),
         Command::Bounds { file } => bounds(file.as_deref()),
+        Command::Export {
+            report,
+            format,
+            out,
+        } => export::export(&report, &format, out.as_deref(), quiet),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

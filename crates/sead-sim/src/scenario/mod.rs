@@ -59,6 +59,10 @@ pub struct Scenario {
     /// Geodetic origin of the local frame (the point `(0, 0)`), used only by exports.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub origin: Option<GeoOrigin>,
+    /// Cruise altitude of every UAV that gives none, metres above its home (take-off)
+    /// position; used only by exports. Default [`DEFAULT_ALTITUDE_M`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub default_altitude_m: Option<f64>,
     /// The UAVs (paper Sec. 2.4).
     pub uavs: Vec<UavSpec>,
     /// The targets with their rendezvous points (paper Sec. 2.2, Table 7).
@@ -134,10 +138,28 @@ pub struct UavSpec {
     /// Extra clearance kept from every threat, metres (>= 0; default none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub safety_radius_m: Option<f64>,
+    /// Cruise altitude, metres above home (> 0); used only by exports. Default: the
+    /// scenario's `default_altitude_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitude_m: Option<f64>,
 }
 
-/// A start pose. Give the heading exactly once, in degrees or in radians, counter-clockwise
-/// from +x (east).
+/// The cruise altitude of a UAV that gives none when the scenario gives no
+/// `default_altitude_m` either, metres above home.
+pub const DEFAULT_ALTITUDE_M: f64 = 100.0;
+
+impl Scenario {
+    /// The cruise altitude of `uav`, metres above home: its own, else the scenario's
+    /// default, else [`DEFAULT_ALTITUDE_M`].
+    pub fn altitude_m(&self, uav: &UavSpec) -> f64 {
+        uav.altitude_m
+            .or(self.default_altitude_m)
+            .unwrap_or(DEFAULT_ALTITUDE_M)
+    }
+}
+
+/// A start pose. Give the heading exactly once: in degrees or in radians counter-clockwise
+/// from +x (east), or in compass degrees (clockwise from north).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StartSpec {
@@ -149,6 +171,9 @@ pub struct StartSpec {
     /// Start heading, radians counter-clockwise from +x.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading_rad: Option<f64>,
+    /// Start heading, compass degrees: clockwise from north (90 is east).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_compass_deg: Option<f64>,
 }
 
 /// A target and its rendezvous points (paper Sec. 2.2, Table 7).
@@ -179,6 +204,9 @@ pub struct RendezvousSpec {
     /// Terminal attack heading, radians counter-clockwise from +x.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub attack_heading_rad: Option<f64>,
+    /// Terminal attack heading, compass degrees: clockwise from north.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attack_heading_compass_deg: Option<f64>,
 }
 
 /// Path planner settings. Defaults follow the paper's Sec. 6.1 experiment.

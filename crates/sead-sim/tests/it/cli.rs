@@ -108,3 +108,79 @@ fn check_renders_errors_at_non_ascii_text_without_panicking() {
     assert!(stderr.contains(".ron:3:5:"), "{stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
+
+#[test]
+fn plan_of_a_geodetic_scenario_writes_the_exports_and_export_rewrites_them() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sead-it/geo");
+    let _ = std::fs::remove_dir_all(&dir);
+    let scenario = fixtures_dir().join("scenarios/paper-sead-geo.ron");
+    let out = sead(&[
+        "plan",
+        scenario.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for name in [
+        "U1.plan",
+        "U8.plan",
+        "U1.waypoints",
+        "U8.waypoints",
+        "mission.geojson",
+        "mission.kml",
+    ] {
+        assert!(dir.join(name).is_file(), "{name} missing");
+    }
+    let again = dir.join("again");
+    let report = dir.join("report.json");
+    let out = sead(&[
+        "export",
+        report.to_str().unwrap(),
+        "--format",
+        "plan",
+        "--format",
+        "kml",
+        "--out",
+        again.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("Wrote 9 files"), "{stdout}");
+    for name in ["U3.plan", "mission.kml"] {
+        assert_eq!(
+            std::fs::read(again.join(name)).unwrap(),
+            std::fs::read(dir.join(name)).unwrap(),
+            "{name}: sead export writes what sead plan wrote"
+        );
+    }
+    assert!(!again.join("U3.waypoints").exists());
+}
+
+#[test]
+fn export_of_a_report_without_an_origin_fails_and_says_why() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sead-it/no-origin");
+    let table3 = fixtures_dir().join("scenarios/paper-table3.ron");
+    let out = sead(&[
+        "plan",
+        table3.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(out.status.code().is_some_and(|c| c == 0 || c == 4));
+    assert!(!dir.join("mission.kml").exists(), "no origin, no exports");
+    let out = sead(&["export", dir.join("report.json").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("no `origin`"), "{stderr}");
+    let out = sead(&["export", "/nonexistent/report.json"]);
+    assert_eq!(out.status.code(), Some(2));
+}

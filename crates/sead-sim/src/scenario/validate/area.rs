@@ -48,3 +48,10 @@ pub(super) fn check_origin(s: &Scenario, cx: &mut Checker<'_>) {
     }
     cx.finite("origin.alt_m".into(), o.alt_m);
 }
+
+/// Checks the scenario's default cruise altitude, when given: positive.
+pub(super) fn check_default_altitude(s: &Scenario, cx: &mut Checker<'_>) {
+    if let Some(altitude_m) = s.default_altitude_m {
+        cx.positive("default_altitude_m".into(), altitude_m, "m");
+    }
+}

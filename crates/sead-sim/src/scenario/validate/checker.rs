@@ -7,6 +7,17 @@ use crate::error::{Problem, ProblemKind};
 use crate::scenario::SpanIndex;
 use crate::scenario::spans::join_field;
 
+/// The fields a heading may be given in (at most one of them set).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct HeadingFields {
+    /// Degrees counter-clockwise from +x.
+    pub(super) deg: Option<f64>,
+    /// Radians counter-clockwise from +x.
+    pub(super) rad: Option<f64>,
+    /// Compass degrees, clockwise from north.
+    pub(super) compass_deg: Option<f64>,
+}
+
 /// Collects the problems of one validation, each located by its field path.
 pub(super) struct Checker<'a> {
     pub(super) origin_name: String,
@@ -91,31 +102,40 @@ impl Checker<'_> {
         }
     }
 
-    /// A heading given as `<name>_deg` or `<name>_rad` (exactly one), in radians.
+    /// A heading given as `<name>_deg` or `<name>_rad` (counter-clockwise from +x) or
+    /// `<name>_compass_deg` (clockwise from north), exactly one of them; in radians
+    /// counter-clockwise from +x.
     pub(super) fn heading(
         &mut self,
         path: &str,
         name: &'static str,
-        deg: Option<f64>,
-        rad: Option<f64>,
+        given: HeadingFields,
     ) -> Option<f64> {
-        match (deg, rad) {
-            (Some(d), None) => self
-                .finite(join_field(path, &format!("{name}_deg")), d)
-                .map(f64::to_radians),
-            (None, Some(r)) => self.finite(join_field(path, &format!("{name}_rad")), r),
-            (None, None) => {
-                self.push(path.to_owned(), ProblemKind::HeadingMissing { name });
-                None
-            }
-            (Some(_), Some(_)) => {
-                self.push(
-                    join_field(path, &format!("{name}_rad")),
-                    ProblemKind::HeadingTwice { name },
-                );
-                None
-            }
+        let mut fields = [
+            ("deg", given.deg),
+            ("rad", given.rad),
+            ("compass_deg", given.compass_deg),
+        ]
+        .into_iter()
+        .filter_map(|(unit, value)| value.map(|v| (unit, v)));
+        let Some((unit, value)) = fields.next() else {
+            self.push(path.to_owned(), ProblemKind::HeadingMissing { name });
+            return None;
+        };
+        if let Some((second, _)) = fields.next() {
+            self.push(
+                join_field(path, &format!("{name}_{second}")),
+                ProblemKind::HeadingTwice { name },
+            );
+            return None;
         }
+        let value = self.finite(join_field(path, &format!("{name}_{unit}")), value)?;
+        Some(match unit {
+            "deg" => value.to_radians(),
+            "rad" => value,
+            // Compass: clockwise from north; 90 - c is counter-clockwise from east.
+            _ => (90.0 - value).to_radians(),
+        })
     }
 
     /// A count that must be at least `min`.

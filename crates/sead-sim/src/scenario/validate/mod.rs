@@ -68,6 +68,7 @@ impl Scenario {
 fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
     let area = area::check_area(s, cx);
     area::check_origin(s, cx);
+    area::check_default_altitude(s, cx);
     let ids = UavIds::of(s);
     let mut uavs = uavs::check_uavs(s, cx, &ids, area);
     let threats = threats::check_threats(s, cx);

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use sead_geom::{Point2, Pose2, Threat};
 
 use super::ValidArea;
-use super::checker::Checker;
+use super::checker::{Checker, HeadingFields};
 use super::threats::check_outside_threats;
 use super::uavs::{Assignment, UavDraft, UavIds};
 use crate::error::ProblemKind;
@@ -146,8 +146,11 @@ fn check_rendezvous(
     let heading = cx.heading(
         rv_path,
         "attack_heading",
-        rv.attack_heading_deg,
-        rv.attack_heading_rad,
+        HeadingFields {
+            deg: rv.attack_heading_deg,
+            rad: rv.attack_heading_rad,
+            compass_deg: rv.attack_heading_compass_deg,
+        },
     );
     let goal = rv_pos.zip(heading).map(|(p, h)| Pose2::at(p, h));
     let Some(u) = context.ids.index_of(&rv.uav_id) else {

@@ -7,7 +7,7 @@ use sead_dubins::Airframe;
 use sead_geom::{Pose2, Threat};
 
 use super::ValidArea;
-use super::checker::Checker;
+use super::checker::{Checker, HeadingFields};
 use super::threats::check_outside_threats;
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
@@ -114,9 +114,15 @@ pub(super) fn check_uavs(
         let heading = cx.heading(
             &format!("{path}.start"),
             "heading",
-            u.start.heading_deg,
-            u.start.heading_rad,
+            HeadingFields {
+                deg: u.start.heading_deg,
+                rad: u.start.heading_rad,
+                compass_deg: u.start.heading_compass_deg,
+            },
         );
+        if let Some(altitude_m) = u.altitude_m {
+            cx.positive(format!("{path}.altitude_m"), altitude_m, "m");
+        }
         let speed = check_speed_range(cx, &path, u.speed_range_mps);
         let turn_rate_radps = cx.positive(
             format!("{path}.turn_rate_radps"),
