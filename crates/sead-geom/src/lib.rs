@@ -118,7 +118,7 @@ pub use error::GeomError;
 pub use field::{BVH_MIN_THREATS, ThreatField, ThreatHit};
 pub use point::{Point2, Pose2, Vec2};
 pub use primitive::{Aabb, Arc, Primitive, Segment};
-pub use spec::ThreatSpec;
+pub use spec::{AzimuthUnitError, ThreatSpec};
 pub use threat::{BoundingCircle, Threat, ThreatKind};
 
 /// Sub-arc length at which the certified subdivision of arcs against ellipses stops,

@@ -8,7 +8,7 @@
 
 use sead_geom::{Point2, Pose2, Primitive};
 
-use crate::chart::text::{Anchor, Label};
+use crate::chart::text::{Anchor, Label, text_width_px};
 use crate::chart::{fmt_num, nice_range, tick_text, ticks, uav_colour};
 use crate::draw::{Drawing, Frame, LineStyle, ShapeStyle};
 use crate::report::{ManeuverReport, PointReport, PoseReport, Report};
@@ -21,8 +21,20 @@ const MARGIN_LEFT_PX: f64 = 70.0;
 const MARGIN_BOTTOM_PX: f64 = 60.0;
 const MARGIN_TOP_PX: f64 = 50.0;
 const MARGIN_RIGHT_PX: f64 = 20.0;
-/// Width of the legend panel, pixels.
-const LEGEND_WIDTH_PX: f64 = 250.0;
+/// Smallest width of the legend panel, pixels; a longer label widens it.
+const LEGEND_MIN_WIDTH_PX: f64 = 250.0;
+/// Legend text height, pixels.
+const LEGEND_TEXT_PX: f64 = 9.0;
+/// From the panel's left edge to a legend label's start, pixels (the symbol column).
+const LEGEND_LABEL_X_PX: f64 = 14.0 + 32.0;
+/// The fixed legend rows, after one row per UAV.
+const LEGEND_SYMBOL_ROWS: [&str; 5] = [
+    "threat region",
+    "target, attack radius (dashed)",
+    "rendezvous and attack heading",
+    "start and heading",
+    "loop or detour",
+];
 /// Width of a flown path, pixels.
 pub const PATH_WIDTH_PX: f64 = 2.2;
 const TARGET_COLOUR: &str = "#111";
@@ -57,7 +69,20 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
         "{}: paths flown ({}, seed {})",
         report.scenario.scenario.name, report.settings.planner_name, report.settings.planner.seed
     );
-    let width_px = frame.width_px() + LEGEND_WIDTH_PX;
+    let uav_rows: Vec<String> = report
+        .uavs
+        .iter()
+        .map(|u| {
+            format!(
+                "{} to {} ({})",
+                u.uav_id,
+                u.target_id,
+                maneuver_name(&u.maneuver)
+            )
+        })
+        .collect();
+    let legend_width_px = legend_width_px(&uav_rows);
+    let width_px = frame.width_px() + legend_width_px;
     labels.push(
         Label::new(&title, width_px / 2.0, 30.0, 15.0)
             .anchor(Anchor::Middle)
@@ -66,7 +91,7 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
 
     let (x0, y0) = frame.px(area.min);
     let (x1, y1) = frame.px(area.max);
-    let mut d = Drawing::with_side_panel(frame, LEGEND_WIDTH_PX)
+    let mut d = Drawing::with_side_panel(frame, legend_width_px)
         .raw(&format!(
             "<rect width=\"{}\" height=\"{}\" fill=\"#fff\"/>",
             fmt_num(width_px),
@@ -131,7 +156,7 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
         }
     }
     d = scale_bar(d, &frame, area.width_m(), (x0, y0), &mut labels);
-    d = legend(d, report, frame.width_px(), &mut labels);
+    d = legend(d, &uav_rows, frame.width_px(), &mut labels);
     for l in &labels {
         d = d.raw(l);
     }
@@ -275,72 +300,70 @@ fn scale_bar(
     ))
 }
 
-/// The legend in the side panel: one row per UAV, then the symbols.
-fn legend(mut d: Drawing, report: &Report, panel_x: f64, labels: &mut Vec<String>) -> Drawing {
+/// Width of the legend panel: wide enough for its longest label (a long UAV id must not be
+/// cut off at the picture's edge), and never narrower than [`LEGEND_MIN_WIDTH_PX`].
+fn legend_width_px(uav_rows: &[String]) -> f64 {
+    let longest = uav_rows
+        .iter()
+        .map(String::as_str)
+        .chain(LEGEND_SYMBOL_ROWS)
+        .map(|text| text_width_px(text, LEGEND_TEXT_PX))
+        .fold(0.0, f64::max);
+    (LEGEND_LABEL_X_PX + longest + 16.0).max(LEGEND_MIN_WIDTH_PX)
+}
+
+/// The legend in the side panel: one row per UAV (`uav_rows`), then the symbols.
+fn legend(mut d: Drawing, uav_rows: &[String], panel_x: f64, labels: &mut Vec<String>) -> Drawing {
     let x = panel_x + 14.0;
+    let label_x = panel_x + LEGEND_LABEL_X_PX;
     let mut y = MARGIN_TOP_PX + 14.0;
     d = d.raw("<g class=\"legend\">");
     labels.push(Label::new("Legend", x, y, 11.0).to_svg());
     y += 22.0;
-    for (i, u) in report.uavs.iter().enumerate() {
+    for (i, row) in uav_rows.iter().enumerate() {
         let colour = uav_colour(i);
         d = d.raw(&format!(
             "<path d=\"M{} {}h24\" stroke=\"{colour}\" stroke-width=\"{PATH_WIDTH_PX}\"/>",
             fmt_num(x),
             fmt_num(y - 4.0)
         ));
-        labels.push(
-            Label::new(
-                &format!(
-                    "{} to {} ({})",
-                    u.uav_id,
-                    u.target_id,
-                    maneuver_name(&u.maneuver)
-                ),
-                x + 32.0,
-                y,
-                9.0,
-            )
-            .to_svg(),
-        );
+        labels.push(Label::new(row, label_x, y, LEGEND_TEXT_PX).to_svg());
         y += 18.0;
     }
     y += 8.0;
-    d = d.raw(&format!(
-        "<rect x=\"{}\" y=\"{}\" width=\"24\" height=\"12\" fill=\"{}\" stroke=\"{}\"/>",
-        fmt_num(x),
-        fmt_num(y - 10.0),
-        ShapeStyle::THREAT.fill,
-        ShapeStyle::THREAT.stroke
-    ));
-    labels.push(Label::new("threat region", x + 32.0, y, 9.0).to_svg());
-    y += 20.0;
-    d = d.raw(&target_marker(x + 12.0, y - 4.0));
-    labels.push(Label::new("target, attack radius (dashed)", x + 32.0, y, 9.0).to_svg());
-    y += 20.0;
-    d = d.raw(&format!(
-        "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#fff\" stroke=\"#000\" stroke-width=\"1.5\"/>\
-         <path d=\"M{} {}h16\" stroke=\"#000\" stroke-width=\"1.5\"/>",
-        fmt_num(x + 4.0),
-        fmt_num(y - 4.0),
-        fmt_num(x + 4.0),
-        fmt_num(y - 4.0)
-    ));
-    labels.push(Label::new("rendezvous and attack heading", x + 32.0, y, 9.0).to_svg());
-    y += 20.0;
-    d = d.raw(&format!(
-        "<rect x=\"{}\" y=\"{}\" width=\"8\" height=\"8\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
-        fmt_num(x + 8.0),
-        fmt_num(y - 8.0)
-    ));
-    labels.push(Label::new("start and heading", x + 32.0, y, 9.0).to_svg());
-    y += 20.0;
-    d = d.raw(&format!(
-        "<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
-        fmt_num(x + 12.0),
-        fmt_num(y - 4.0)
-    ));
-    labels.push(Label::new("loop or detour", x + 32.0, y, 9.0).to_svg());
+    let symbols = [
+        format!(
+            "<rect x=\"{}\" y=\"{}\" width=\"24\" height=\"12\" fill=\"{}\" stroke=\"{}\"/>",
+            fmt_num(x),
+            fmt_num(y - 10.0),
+            ShapeStyle::THREAT.fill,
+            ShapeStyle::THREAT.stroke
+        ),
+        target_marker(x + 12.0, y + 20.0 - 4.0),
+        format!(
+            "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#fff\" stroke=\"#000\" stroke-width=\"1.5\"/>\
+             <path d=\"M{} {}h16\" stroke=\"#000\" stroke-width=\"1.5\"/>",
+            fmt_num(x + 4.0),
+            fmt_num(y + 40.0 - 4.0),
+            fmt_num(x + 4.0),
+            fmt_num(y + 40.0 - 4.0)
+        ),
+        format!(
+            "<rect x=\"{}\" y=\"{}\" width=\"8\" height=\"8\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
+            fmt_num(x + 8.0),
+            fmt_num(y + 60.0 - 8.0)
+        ),
+        format!(
+            "<circle cx=\"{}\" cy=\"{}\" r=\"4\" fill=\"#888\" stroke=\"#000\" stroke-width=\"0.8\"/>",
+            fmt_num(x + 12.0),
+            fmt_num(y + 80.0 - 4.0)
+        ),
+    ];
+    for (symbol, text) in symbols.iter().zip(LEGEND_SYMBOL_ROWS) {
+        d = d.raw(symbol);
+        labels.push(Label::new(text, label_x, y, LEGEND_TEXT_PX).to_svg());
+        y += 20.0;
+    }
     d.raw("</g>")
 }
 

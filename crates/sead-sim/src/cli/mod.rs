@@ -41,6 +41,47 @@ impl Failure {
     }
 }
 
+/// The progress bar on screen, if any: log lines are written while it is hidden, so that a
+/// `-v` line never lands in the middle of the bar.
+static ACTIVE_BAR: std::sync::Mutex<Option<indicatif::ProgressBar>> = std::sync::Mutex::new(None);
+
+/// Makes `bar` the bar that log lines suspend (`None` when it is gone).
+pub(crate) fn set_active_bar(bar: Option<indicatif::ProgressBar>) {
+    if let Ok(mut active) = ACTIVE_BAR.lock() {
+        *active = bar;
+    }
+}
+
+/// One formatted log event, collected and written to stderr in one piece when dropped
+/// (with the progress bar hidden meanwhile).
+struct LogLine(Vec<u8>);
+
+impl std::io::Write for LogLine {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.extend_from_slice(buf);
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Drop for LogLine {
+    fn drop(&mut self) {
+        use std::io::Write as _;
+        // Clone the bar out of the lock so that writing does not hold it.
+        let bar = ACTIVE_BAR.lock().ok().and_then(|active| active.clone());
+        let write = || {
+            let _ = std::io::stderr().write_all(&self.0);
+        };
+        match bar {
+            Some(bar) => bar.suspend(write),
+            None => write(),
+        }
+    }
+}
+
 /// Sets up `tracing` on stderr: errors only with `-q`, warnings by default, then stages and
 /// UAVs (`-v`) and debugging detail (`-vv`).
 pub fn init_logging(quiet: bool, verbose: u8) {
@@ -52,7 +93,7 @@ pub fn init_logging(quiet: bool, verbose: u8) {
     };
     let _ = tracing_subscriber::fmt()
         .with_max_level(level)
-        .with_writer(std::io::stderr)
+        .with_writer(|| LogLine(Vec::new()))
         .with_target(false)
         .without_time()
         .try_init();

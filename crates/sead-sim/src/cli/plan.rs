@@ -27,6 +27,7 @@ impl Bar {
                     .unwrap_or_else(|_| ProgressStyle::default_bar());
             bar.set_style(style);
             bar.enable_steady_tick(Duration::from_millis(200));
+            super::set_active_bar(Some(bar.clone()));
             bar
         });
         Self {
@@ -73,6 +74,7 @@ impl Bar {
 
     fn finish(&self) {
         if let Some(bar) = &self.bar {
+            super::set_active_bar(None);
             bar.finish_and_clear();
         }
     }
