@@ -425,6 +425,12 @@ impl<'a> Parser<'_, 'a> {
     }
 
     /// After `{`: `key: value` pairs, then `}`.
+    ///
+    /// A key that names an enum variant (it starts with a capital letter, and every field
+    /// name of a scenario is lower case) holding an object is serde's JSON spelling of a
+    /// variant, `{"Ellipse": {"axis_ratio": ..}}`: its fields are recorded under the
+    /// enclosing path, as RON's `Ellipse(axis_ratio: ..)` are, so `threats[2].axis_ratio`
+    /// points at the number in both formats.
     fn map_body(&mut self, path: &str, depth: usize) -> bool {
         loop {
             if self.expect('}') {
@@ -437,7 +443,14 @@ impl<'a> Parser<'_, 'a> {
             if !self.expect(':') {
                 return false;
             }
-            if !self.value(join_field(path, key), depth + 1) {
+            let is_variant = key.starts_with(|c: char| c.is_ascii_uppercase())
+                && self.peek(0) == Some(Tok::Punct('{'));
+            let child = if is_variant {
+                path.to_owned()
+            } else {
+                join_field(path, key)
+            };
+            if !self.value(child, depth + 1) {
                 return false;
             }
             if !self.expect(',') {
@@ -506,6 +519,18 @@ mod tests {
             let loc = index.get(path).unwrap();
             assert_eq!(index.offset_at(loc.line, loc.col), loc.offset);
         }
+    }
+
+    #[test]
+    fn json_variant_fields_have_the_ron_paths() {
+        let json = "{\"threats\": [{\"Circle\": {\"radius_m\": 1.0}},\n {\"Ellipse\": {\"axis_ratio\": 1.0}}],\n \"offsets_s\": {\"U1\": 2.0, \"U2\": 3.0}}";
+        let index = SpanIndex::new(json);
+        let ratio = index.get("threats[1].axis_ratio").unwrap();
+        assert_eq!((ratio.line, ratio.col), (2, 29));
+        assert_eq!(index.get("threats[1]").unwrap().line, 2);
+        assert!(index.get("threats[1].Ellipse").is_none());
+        // A map keyed by ids keeps its keys (only objects under a capitalised key are variants).
+        assert!(index.get("offsets_s.U2").is_some());
     }
 
     #[test]
