@@ -86,10 +86,6 @@ fn point(lon_lat: (f64, f64)) -> String {
 
 /// The mission as a KML document.
 pub(super) fn kml_text(cx: &Context<'_>) -> String {
-    let lon_lat = |x: f64, y: f64| {
-        let g = cx.frame.to_geodetic(x, y);
-        (g.lon_deg, g.lat_deg)
-    };
     let scenario = &cx.report.scenario.scenario;
     let mut out = String::from(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n",
@@ -102,6 +98,24 @@ pub(super) fn kml_text(cx: &Context<'_>) -> String {
             "sead mission export. Headings: {HEADING_CONVENTION}. Path altitudes: metres above each UAV's home."
         ))
     );
+    push_styles(&mut out, cx.report.uavs.len());
+    out.push_str("<Folder><name>Threats</name>\n");
+    push_threats(&mut out, cx);
+    out.push_str("</Folder>\n<Folder><name>Paths</name>\n");
+    push_paths(&mut out, cx);
+    out.push_str("</Folder>\n");
+    push_points(&mut out, cx);
+    out.push_str("</Document>\n</kml>\n");
+    out
+}
+
+/// The longitude and latitude of the local point `(x, y)`.
+fn lon_lat(cx: &Context<'_>, x: f64, y: f64) -> (f64, f64) {
+    let g = cx.frame.to_geodetic(x, y);
+    (g.lon_deg, g.lat_deg)
+}
+
+fn push_styles(out: &mut String, uavs: usize) {
     let _ = writeln!(
         out,
         "<Style id=\"threat\"><LineStyle><color>{THREAT_LINE}</color><width>1.5</width></LineStyle><PolyStyle><color>{THREAT_FILL}</color></PolyStyle></Style>"
@@ -110,18 +124,20 @@ pub(super) fn kml_text(cx: &Context<'_>) -> String {
         out,
         "<Style id=\"target\"><IconStyle><color>ff000000</color></IconStyle></Style>"
     );
-    for (i, _) in cx.report.uavs.iter().enumerate() {
+    for i in 0..uavs {
         let c = kml_colour(&uav_colour(i));
         let _ = writeln!(
             out,
             "<Style id=\"uav-{i}\"><IconStyle><color>{c}</color></IconStyle><LineStyle><color>{c}</color><width>3</width></LineStyle></Style>"
         );
     }
-    out.push_str("<Folder><name>Threats</name>\n");
+}
+
+fn push_threats(out: &mut String, cx: &Context<'_>) {
     for (i, (spec, outline)) in cx.threat_specs().iter().zip(&cx.outlines).enumerate() {
         let mut ring = String::new();
         for v in outline.vertices.iter().chain(outline.vertices.first()) {
-            let (lon, lat) = lon_lat(v.x, v.y);
+            let (lon, lat) = lon_lat(cx, v.x, v.y);
             let _ = write!(ring, "{lon:.9},{lat:.9},0 ");
         }
         let geometry = format!(
@@ -134,20 +150,22 @@ pub(super) fn kml_text(cx: &Context<'_>) -> String {
             outline.chord_error_m
         );
         placemark(
-            &mut out,
+            out,
             &format!("Threat {}", i + 1),
             &description,
             "threat",
             &geometry,
         );
     }
-    out.push_str("</Folder>\n<Folder><name>Paths</name>\n");
+}
+
+fn push_paths(out: &mut String, cx: &Context<'_>) {
     for (i, u) in cx.report.uavs.iter().enumerate() {
         let altitude_m = cx.altitude_m(&u.uav_id);
         let prims: Vec<_> = u.path.iter().map(|p| p.primitive()).collect();
         let mut coordinates = String::new();
         for p in path_polyline(&prims, PATH_CHORD_ERROR_M) {
-            let (lon, lat) = lon_lat(p.x, p.y);
+            let (lon, lat) = lon_lat(cx, p.x, p.y);
             let _ = write!(coordinates, "{lon:.9},{lat:.9},{altitude_m} ");
         }
         let geometry = format!(
@@ -163,29 +181,22 @@ pub(super) fn kml_text(cx: &Context<'_>) -> String {
             u.arrival_s,
             u.dpl_after_m,
         );
-        placemark(
-            &mut out,
-            &u.uav_id,
-            &description,
-            &format!("uav-{i}"),
-            &geometry,
-        );
+        placemark(out, &u.uav_id, &description, &format!("uav-{i}"), &geometry);
     }
-    out.push_str("</Folder>\n<Folder><name>Starts</name>\n");
+}
+
+/// The folders of points: starts, rendezvous points, targets.
+fn push_points(out: &mut String, cx: &Context<'_>) {
+    out.push_str("<Folder><name>Starts</name>\n");
     for (i, u) in cx.report.uavs.iter().enumerate() {
         let description = format!(
             "start of {}, heading {:.1} deg (compass)",
             u.uav_id,
             compass_deg(u.start.heading_rad)
         );
-        let geometry = point(lon_lat(u.start.x_m, u.start.y_m));
-        placemark(
-            &mut out,
-            &format!("{} start", u.uav_id),
-            &description,
-            &format!("uav-{i}"),
-            &geometry,
-        );
+        let geometry = point(lon_lat(cx, u.start.x_m, u.start.y_m));
+        let name = format!("{} start", u.uav_id);
+        placemark(out, &name, &description, &format!("uav-{i}"), &geometry);
     }
     out.push_str("</Folder>\n<Folder><name>Rendezvous points</name>\n");
     for (i, u) in cx.report.uavs.iter().enumerate() {
@@ -196,21 +207,15 @@ pub(super) fn kml_text(cx: &Context<'_>) -> String {
             compass_deg(u.rendezvous.heading_rad),
             u.arrival_s
         );
-        let geometry = point(lon_lat(u.rendezvous.x_m, u.rendezvous.y_m));
-        placemark(
-            &mut out,
-            &format!("{} rendezvous", u.uav_id),
-            &description,
-            &format!("uav-{i}"),
-            &geometry,
-        );
+        let geometry = point(lon_lat(cx, u.rendezvous.x_m, u.rendezvous.y_m));
+        let name = format!("{} rendezvous", u.uav_id);
+        placemark(out, &name, &description, &format!("uav-{i}"), &geometry);
     }
     out.push_str("</Folder>\n<Folder><name>Targets</name>\n");
-    for t in &scenario.targets {
+    for t in &cx.report.scenario.scenario.targets {
         let description = format!("attack radius {} m", t.attack_radius_m);
-        let geometry = point(lon_lat(t.position_m[0], t.position_m[1]));
-        placemark(&mut out, &t.target_id, &description, "target", &geometry);
+        let geometry = point(lon_lat(cx, t.position_m[0], t.position_m[1]));
+        placemark(out, &t.target_id, &description, "target", &geometry);
     }
-    out.push_str("</Folder>\n</Document>\n</kml>\n");
-    out
+    out.push_str("</Folder>\n");
 }
