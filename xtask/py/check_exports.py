@@ -17,6 +17,7 @@ Exits non-zero, with the reason, on the first difference.
 
 import json
 import math
+import socket
 import sys
 import threading
 import time
@@ -34,7 +35,6 @@ NAV_WAYPOINT, NAV_LOITER_TURNS, NAV_TAKEOFF, DO_CHANGE_SPEED = 16, 18, 22, 178
 # 1e-7 degree is about 1 cm; MAVSDK rounds to 1e-7 degree (MISSION_ITEM_INT).
 DEG_TOL = 2e-7
 ON_PATH_TOL_M = 0.01
-MAVSDK_PORT = 14657
 
 
 class Mismatch(Exception):
@@ -257,12 +257,20 @@ def quiet_mavsdk_log(level, message, file, line):
     return True
 
 
+def free_udp_port():
+    """A UDP port on localhost that nothing uses now (so parallel runs do not meet)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 def mavsdk_mission_raw():
     log_subscribe(quiet_mavsdk_log)
-    heartbeat = Heartbeat(MAVSDK_PORT)
+    port = free_udp_port()
+    heartbeat = Heartbeat(port)
     sdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
-    result = sdk.add_any_connection(f"udpin://127.0.0.1:{MAVSDK_PORT}")
-    expect(int(result) == 0, f"MAVSDK could not listen on UDP {MAVSDK_PORT}: {result}")
+    result = sdk.add_any_connection(f"udpin://127.0.0.1:{port}")
+    expect(int(result) == 0, f"MAVSDK could not listen on UDP {port}: {result}")
     system = sdk.first_autopilot(15.0)
     expect(system is not None, "MAVSDK found no autopilot (the heartbeat did not arrive)")
     return sdk, heartbeat, MissionRaw(system)
