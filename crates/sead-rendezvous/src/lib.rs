@@ -31,7 +31,11 @@
 //! - **Detour.** Flown at v_min (Eq. 24, "otherwise") with Dubins pieces at r_max, so
 //!   `r >= v / omega` holds; Eq. (26) uses the original path's section length between B1
 //!   and B2, so the whole path grows by exactly dD.
-//! - **Speed profile.** Every UAV flies one constant speed over its whole path.
+//! - **Speed profile.** Every maneuver flies one constant speed over its whole path; the
+//!   separation stage ([`separate`], beyond the paper, which ignores collisions between
+//!   UAVs) may give a UAV two speeds within its range that keep its arrival time, so that
+//!   every pair keeps a minimum distance; [`closest_approach`] measures it with a certified
+//!   bound.
 //!
 //! This crate depends on sead-geom, sead-dubins and sead-swarm (for the simplex) only; it
 //! must not depend on sead-ppg or sead-sim. It knows nothing about how paths were found.
@@ -61,7 +65,9 @@ mod leg;
 mod maneuver;
 pub mod paper;
 mod path;
+mod profile;
 mod schedule;
+mod separation;
 
 pub use error::RendezvousError;
 pub use leg::Leg;
@@ -70,8 +76,13 @@ pub use maneuver::{
     lengthen, loops_at,
 };
 pub use path::{FlightPath, JOIN_TOLERANCE_M, JOIN_TOLERANCE_RAD, MIN_PIECE_M};
+pub use profile::{SpeedProfile, SpeedSection};
 pub use schedule::{
     ArrivalMode, Maneuver, RendezvousParams, Schedule, UavSchedule, arrive_at, coordinate,
     coordinate_with, eta_s, target_times_s,
 };
 pub use sead_swarm::{SwarmRng, rng_from_seed};
+pub use separation::{
+    Approach, CLOSEST_APPROACH_TOLERANCE_M, Conflict, MAX_REFINEMENTS, Resolution,
+    SeparationOutcome, SeparationParams, TimedFlight, closest_approach, pair_approaches, separate,
+};

@@ -11,7 +11,7 @@ use sead_swarm::{SwarmRng, fork_rng};
 use serde::{Deserialize, Serialize};
 
 use crate::maneuver::{DetourParams, Lengthened, PathChange, insert_detour, insert_loops};
-use crate::{FlightPath, Leg, RendezvousError};
+use crate::{FlightPath, Leg, RendezvousError, SpeedProfile, TimedFlight};
 
 /// Relative slack on the time window `[T_min, T_max]` (floating-point noise only).
 const TIME_REL_TOL: f64 = 1e-12;
@@ -181,9 +181,11 @@ pub struct UavSchedule {
     pub path: FlightPath,
     /// Original path length D, metres.
     pub original_length_m: f64,
-    /// Speed profile: constant along the whole path (every strategy here flies one speed),
-    /// m/s.
+    /// The maneuver's constant speed, m/s (every strategy here flies one speed).
     pub speed_mps: f64,
+    /// The speed profile flown: `speed_mps` along the whole path, unless the separation
+    /// stage ([`crate::separate`]) gave the UAV two speeds with the same arrival time.
+    pub profile: SpeedProfile,
     /// The time it must arrive at, seconds.
     pub target_arrival_s: f64,
     /// The time it arrives at flying `path` at `speed_mps`, seconds.
@@ -203,6 +205,15 @@ impl UavSchedule {
     /// The final path's primitives.
     pub fn primitives(&self) -> &[Primitive] {
         self.path.primitives()
+    }
+
+    /// The flight in time: the path flown with `profile`, taking off at 0 s.
+    pub fn timed_flight(&self) -> TimedFlight<'_> {
+        TimedFlight {
+            path: &self.path,
+            profile: &self.profile,
+            start_s: 0.0,
+        }
     }
 }
 
@@ -327,6 +338,7 @@ fn entry(
         path: lengthened.path,
         original_length_m: leg.length_m(),
         speed_mps,
+        profile: SpeedProfile::constant(len, speed_mps),
         target_arrival_s: target_s,
         arrival_s,
         eta_error_s: (arrival_s - target_s).abs(),

@@ -6,4 +6,5 @@
 mod errors;
 mod props;
 mod sec54;
+mod separation;
 mod table8;
