@@ -272,6 +272,23 @@ pub enum ProblemKind {
         /// Area upper y, metres.
         max_y_m: f64,
     },
+    /// Two UAVs reach rendezvous points closer than the scenario's separation at the same
+    /// time.
+    #[error(
+        "the rendezvous points of UAVs {uav_a:?} and {uav_b:?} are {distance_m:.1} m apart, \
+         closer than the separation {separation_m} m (both are reached at the same time; \
+         move one, or lower separation_m)"
+    )]
+    RendezvousTooClose {
+        /// The UAV whose point is reported (later in the file).
+        uav_a: String,
+        /// The other UAV.
+        uav_b: String,
+        /// Distance between the two points, metres.
+        distance_m: f64,
+        /// The scenario's separation, metres.
+        separation_m: f64,
+    },
     /// A rendezvous point is farther from its target than the attack radius.
     #[error(
         "rendezvous point is {distance_m:.1} m from target {target_id:?}, beyond its attack radius {attack_radius_m} m"

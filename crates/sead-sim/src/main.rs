@@ -13,7 +13,8 @@ Exit codes:
   0  done (for plan: planned and verified)
   1  the scenario is invalid
   2  a file could not be read or written, or the command line is wrong
-  3  no feasible plan (a planner found no path, or the rendezvous failed)
+  3  no feasible plan (a UAV found no path or cannot arrive on time, or two UAVs cannot be
+     separated; the UAVs that were planned are still written)
   4  planned, but a verification check failed";
 
 /// Multi-UAV spatiotemporal cooperative path planning for SEAD missions.
@@ -106,8 +107,9 @@ struct PlanArgs {
     /// Dubins path; smoothing may then enter a threat, which is reported as an error.
     #[arg(long)]
     polyline_objective: bool,
-    /// Fail verification (exit code 4) when two UAVs come closer than this while both fly,
-    /// metres.
+    /// The distance every pair of flying UAVs keeps, metres: replaces the scenario's
+    /// separation_m (default 100 m). The planner changes speed profiles to keep it; a pair
+    /// it cannot separate ends with exit code 3.
     #[arg(long)]
     min_separation_m: Option<f64>,
 }

@@ -230,11 +230,14 @@ fn checks_markdown(out: &mut String, report: &Report) {
     for u in &report.uavs {
         let c = &u.check;
         let clearance = u.min_clearance.map_or("-".to_owned(), |m| {
-            format!("{:.1} at {:.1} s", m.distance_m, m.time_s)
+            format!(
+                "{:.1} at {:.1} s, ({:.0}, {:.0})",
+                m.distance_m, m.time_s, m.at.x_m, m.at.y_m
+            )
         });
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} of {} | {} | {:.1} | {clearance} | {} |",
+            "| {} | {} | {} | {} | {} of {} | {} | {} | {clearance} | {} |",
             u.uav_id,
             yes_no(c.max_gap_m <= POSITION_TOLERANCE_M && c.start_error_m <= POSITION_TOLERANCE_M),
             yes_no(
@@ -245,21 +248,41 @@ fn checks_markdown(out: &mut String, report: &Report) {
             c.samples_in_threat,
             c.samples,
             yes_no(c.speed_in_range),
-            c.turn_radius_slack_m,
+            c.turn_radius_slack_m
+                .map_or("-".to_owned(), |m| format!("{m:.1}")),
             yes_no(c.passed),
         );
     }
-    if let Some(d) = report.settings.min_separation_m {
-        let _ = writeln!(
-            out,
-            "\nRequired separation between flying UAVs: {d:.1} m, {}.",
-            if report.outcome.separation_held {
-                "kept"
-            } else {
-                "**not kept**"
-            }
-        );
+    separation_markdown(out, report);
+    if !report.failed_uavs.is_empty() {
+        let _ = writeln!(out, "\n## UAVs not planned\n");
+        let _ = writeln!(out, "| UAV | target | stage | cause |");
+        let _ = writeln!(out, "|---|---|---|---|");
+        for f in &report.failed_uavs {
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {} |",
+                f.uav_id,
+                f.target_id,
+                f.stage,
+                f.cause.replace('|', "\\|")
+            );
+        }
     }
+}
+
+fn separation_markdown(out: &mut String, report: &Report) {
+    let d = report.settings.separation_m;
+    let _ = writeln!(
+        out,
+        "\nRequired separation between flying UAVs: {d:.1} m, {} (closest approaches exact \
+         to 1e-3 m).",
+        if report.outcome.separation_held {
+            "kept"
+        } else {
+            "**not kept**"
+        }
+    );
     if let Some(c) = report
         .closest_approaches
         .iter()
@@ -269,6 +292,42 @@ fn checks_markdown(out: &mut String, report: &Report) {
             out,
             "\nClosest approach between two UAVs: {:.1} m ({} and {}, at {:.1} s).",
             c.distance_m, c.uav_a, c.uav_b, c.time_s
+        );
+    }
+    if report.conflicts.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "\n## Separation conflicts\n");
+    let _ = writeln!(
+        out,
+        "| UAVs | closest m | at s | where (a; b) | resolution | after m |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    for c in &report.conflicts {
+        let (resolution, after) = match &c.resolution {
+            Some(r) => (
+                format!(
+                    "{} flies {:.2} m/s for {:.0} m, then {:.2} m/s (same arrival)",
+                    r.uav_id, r.first_mps, r.split_m, r.second_mps
+                ),
+                format!("{:.1}", r.after_m),
+            ),
+            None => (
+                format!("**none found** ({:.1} m short)", c.shortfall_m),
+                "-".to_owned(),
+            ),
+        };
+        let _ = writeln!(
+            out,
+            "| {} and {} | {:.1} | {:.1} | ({:.0}, {:.0}); ({:.0}, {:.0}) | {resolution} | {after} |",
+            c.uav_a,
+            c.uav_b,
+            c.distance_m,
+            c.time_s,
+            c.a_at.x_m,
+            c.a_at.y_m,
+            c.b_at.x_m,
+            c.b_at.y_m
         );
     }
 }

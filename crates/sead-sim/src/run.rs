@@ -99,8 +99,8 @@ pub struct RunOptions {
     pub pipeline: PipelineOptions,
     /// Planner settings replacing the scenario's.
     pub overrides: Overrides,
-    /// `--min-separation-m`: the mission fails verification when two UAVs come closer than
-    /// this while both fly, metres.
+    /// `--min-separation-m`: replaces the scenario's `separation_m`, the distance every pair
+    /// of flying UAVs keeps, metres (recorded as an override).
     pub min_separation_m: Option<f64>,
 }
 
@@ -111,7 +111,7 @@ pub enum RunError {
     /// The scenario, after the overrides, is invalid.
     #[error("the scenario is invalid")]
     Invalid(#[source] ValidationErrors),
-    /// No feasible mission was found.
+    /// No mission was found (a UAV's failure alone leaves a partial [`PlanRun`] instead).
     #[error("planning failed")]
     Pipeline(#[source] PipelineError),
 }
@@ -179,7 +179,14 @@ pub fn plan_run_observed(
     observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<PlanRun, RunError> {
     let mut planned = source.clone();
-    let applied = options.overrides.apply(&mut planned.planner);
+    let mut applied = options.overrides.apply(&mut planned.planner);
+    if let Some(separation_m) = options.min_separation_m {
+        planned.separation_m = Some(separation_m);
+        applied.push(Override {
+            option: "--min-separation-m".to_owned(),
+            value: separation_m.to_string(),
+        });
+    }
     let valid = planned.validate().map_err(RunError::Invalid)?;
     let started = Instant::now();
     let plan =
@@ -191,7 +198,6 @@ pub fn plan_run_observed(
         scenario: &valid,
         options: &options.pipeline,
         overrides: &applied,
-        min_separation_m: options.min_separation_m,
         plan: &plan,
     });
     let timings = Timings {

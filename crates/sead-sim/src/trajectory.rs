@@ -1,12 +1,13 @@
 //! The flown trajectory as time samples, and `trajectory.csv`.
 //!
-//! A flight at constant speed `v` along primitives is sampled at `t = k * step` (the last
-//! sample clamped to the arrival time), the pose taken at arc length `v * t`: the same
-//! instants as the pipeline's flight simulation.
+//! A flight along primitives with a speed profile is sampled at `t = k * step` (the last
+//! sample clamped to the arrival time), the pose taken at the arc length the profile reaches
+//! at `t` (`v * t` at constant speed): the same instants as the pipeline's flight simulation.
 
 use std::fmt::Write as _;
 
 use sead_geom::{Point2, Primitive};
+use sead_rendezvous::SpeedProfile;
 
 /// One sample of a flight.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,6 +31,23 @@ pub fn sample_flight(
     arrival_s: f64,
     step_s: f64,
 ) -> Vec<FlightSample> {
+    let length_m: f64 = prims.iter().map(Primitive::length_m).sum();
+    sample_profiled_flight(
+        prims,
+        &SpeedProfile::constant(length_m, speed_mps),
+        arrival_s,
+        step_s,
+    )
+}
+
+/// Samples a flight along `prims` with `profile` from take-off to `arrival_s` every
+/// `step_s` seconds, as [`sample_flight`] does at one speed.
+pub fn sample_profiled_flight(
+    prims: &[Primitive],
+    profile: &SpeedProfile,
+    arrival_s: f64,
+    step_s: f64,
+) -> Vec<FlightSample> {
     if !(step_s > 0.0 && step_s.is_finite() && arrival_s.is_finite()) || prims.is_empty() {
         return Vec::new();
     }
@@ -44,7 +62,8 @@ pub fn sample_flight(
     (0..=steps)
         .map(|k| {
             let t_s = (k as f64 * step_s).min(arrival_s);
-            let s_m = t_s * speed_mps;
+            let s_m = profile.distance_at_m(t_s);
+            let speed_mps = profile.speed_at_mps(s_m);
             // Arc lengths only grow: walk the pieces forward (amortised O(1)).
             while cursor + 1 < prims.len() && starts_m[cursor + 1] <= s_m {
                 cursor += 1;

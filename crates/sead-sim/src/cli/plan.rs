@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use sead_ppg::PathObjective;
-use sead_sim::pipeline::{PipelineOptions, Progress};
+use sead_sim::pipeline::{PipelineError, PipelineOptions, Progress};
 use sead_sim::run::{Overrides, RunError, RunOptions, default_output_dir, plan_run_observed};
 
 use super::{Failure, error, read_source, stderr_is_terminal, write_outputs, wrote_line};
@@ -106,6 +106,16 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
     let run = match run {
         Ok(run) => run,
         Err(RunError::Invalid(errors)) => return Err(source.invalid(&errors)),
+        Err(RunError::Pipeline(PipelineError::NoUavPlanned { failures })) => {
+            for f in &failures {
+                error(&failure_text(&f.error));
+            }
+            error(&format!(
+                "planning failed: none of the {} UAVs could be planned",
+                failures.len()
+            ));
+            return Err(Failure::Infeasible);
+        }
         Err(RunError::Pipeline(e)) => {
             error(&failure_text(&e));
             return Err(Failure::Infeasible);
@@ -134,12 +144,19 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
             println!("{}", wrote_line(&dir, &files));
         }
     }
+    if run.plan.is_partial() {
+        // The others are planned and written; every reason is named.
+        for problem in run.plan.problems() {
+            error(&cause_text(problem));
+        }
+        error(
+            "no complete plan: the outputs hold the UAVs that were planned (report.json: failed_uavs, conflicts)",
+        );
+        return Err(Failure::Infeasible);
+    }
     if verified {
         Ok(())
     } else {
-        if !run.report.outcome.separation_held {
-            tracing::error!("two UAVs came closer than the required separation");
-        }
         error("verification failed: see summary.md (or the report's checks)");
         Err(Failure::Verification)
     }
@@ -147,7 +164,12 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
 
 /// A planning error with its causes, one per line.
 fn failure_text(e: &(dyn std::error::Error + 'static)) -> String {
-    let mut message = format!("planning failed: {e}");
+    format!("planning failed: {}", cause_text(e))
+}
+
+/// An error with its causes, one per line.
+fn cause_text(e: &(dyn std::error::Error + 'static)) -> String {
+    let mut message = e.to_string();
     let mut source = e.source();
     while let Some(cause) = source {
         message.push_str(&format!("\n  caused by: {cause}"));

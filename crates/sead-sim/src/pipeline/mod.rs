@@ -25,20 +25,25 @@
 //!    shares no code path with the exact primitive queries), and the closest approach between
 //!    UAVs.
 
+mod display;
 mod plan;
+mod separate;
 mod simulate;
 mod verify;
 
-use std::fmt;
-
 use sead_geom::ThreatField;
 use sead_ppg::{FlyableError, PathObjective, PlanStatus, PlannerKind, PpgError};
-use sead_rendezvous::{Leg, RendezvousError, Schedule, coordinate};
-use sead_swarm::derive_rng;
+use sead_rendezvous::{
+    ArrivalMode, Leg, RendezvousError, RendezvousParams, Schedule, SwarmRng, arrive_at,
+    target_times_s,
+};
+use sead_swarm::{derive_rng, fork_rng};
 
 use crate::scenario::{ValidScenario, ValidUav};
 
+pub(crate) use display::error_chain;
 pub use plan::{UavPath, planner_config};
+pub use separate::{PairApproach, ResolvedConflict, SeparationStage};
 pub use simulate::{Simulation, UavFlight};
 pub use verify::UavCheck;
 
@@ -70,8 +75,8 @@ impl Default for PipelineOptions {
     }
 }
 
-/// Why a mission could not be planned.
-#[derive(Debug, thiserror::Error)]
+/// Why a mission, or one UAV of it, could not be planned.
+#[derive(Clone, Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PipelineError {
     /// The scenario's planner settings are rejected by the planner.
@@ -131,6 +136,40 @@ pub enum PipelineError {
     /// The rendezvous could not be coordinated (the error names the UAV and the numbers).
     #[error("rendezvous failed")]
     Rendezvous(#[from] RendezvousError),
+    /// Two UAVs come closer than the separation and no speed profile keeping every arrival
+    /// time separates them.
+    #[error(
+        "UAVs {uav_a} and {uav_b} come within {distance_m:.1} m of each other at t = {time_s:.1} s \
+         ({uav_a} at ({:.0}, {:.0}) m, {uav_b} at ({:.0}, {:.0}) m), {shortfall_m:.1} m short of \
+         the separation {separation_m} m; no speed profile within their speed ranges keeps both \
+         arrival times and separates them (move a start or a rendezvous point, widen a speed \
+         range, or lower separation_m)",
+        a_at_m[0], a_at_m[1], b_at_m[0], b_at_m[1]
+    )]
+    NotSeparated {
+        /// The first UAV (earlier in scenario order).
+        uav_a: String,
+        /// The second UAV.
+        uav_b: String,
+        /// Their certified closest distance, metres.
+        distance_m: f64,
+        /// The separation required, metres.
+        separation_m: f64,
+        /// `separation_m - distance_m`, metres.
+        shortfall_m: f64,
+        /// When they are closest, seconds.
+        time_s: f64,
+        /// Where the first UAV is then, metres.
+        a_at_m: [f64; 2],
+        /// Where the second UAV is then, metres.
+        b_at_m: [f64; 2],
+    },
+    /// Every UAV failed: there is no mission to report (each failure names its UAV).
+    #[error("no UAV could be planned: {}", failures.iter().map(|f| f.uav_id.as_str()).collect::<Vec<_>>().join(", "))]
+    NoUavPlanned {
+        /// Every UAV's failure, in scenario order.
+        failures: Vec<UavFailure>,
+    },
     /// A settings value is unusable.
     #[error("invalid pipeline option {name}: {reason}")]
     InvalidOption {
@@ -141,30 +180,109 @@ pub enum PipelineError {
     },
 }
 
-/// The planned, coordinated, verified and simulated mission.
+/// The stage at which a UAV failed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum FailedStage {
+    /// The planner found no threat-free waypoints (or rejected the request).
+    Planning,
+    /// The flyable (Dubins) path through the waypoints could not be built or enters a threat.
+    Smoothing,
+    /// The UAV cannot arrive at its time (no loop, detour or speed fits).
+    Rendezvous,
+}
+
+impl FailedStage {
+    /// The stage in words (`planning`, `smoothing`, `rendezvous`).
+    pub fn name(self) -> &'static str {
+        match self {
+            FailedStage::Planning => "planning",
+            FailedStage::Smoothing => "smoothing",
+            FailedStage::Rendezvous => "rendezvous",
+        }
+    }
+}
+
+/// One UAV that could not be planned, and why; the other UAVs are planned without it.
+#[derive(Clone, Debug)]
+pub struct UavFailure {
+    /// The UAV.
+    pub uav_id: String,
+    /// Where it failed.
+    pub stage: FailedStage,
+    /// Why (the error names the UAV and the numbers).
+    pub error: PipelineError,
+}
+
+impl UavFailure {
+    fn new(uav_id: &str, error: PipelineError) -> Self {
+        let stage = match error {
+            PipelineError::Planner { .. } | PipelineError::NoPath { .. } => FailedStage::Planning,
+            PipelineError::SmoothedPathEntersThreat { .. } | PipelineError::Path { .. } => {
+                FailedStage::Smoothing
+            }
+            _ => FailedStage::Rendezvous,
+        };
+        Self {
+            uav_id: uav_id.to_owned(),
+            stage,
+            error,
+        }
+    }
+}
+
+/// The planned, coordinated, separated, verified and simulated mission.
+///
+/// `paths`, `schedule.uavs`, `checks` and `simulation.flights` hold the UAVs that were
+/// planned, in scenario order; the others are in `failures`.
 #[derive(Clone, Debug)]
 pub struct MissionPlan {
     /// The scenario's name.
     pub scenario_name: String,
-    /// Per UAV, in scenario order.
+    /// Per planned UAV, in scenario order.
     pub paths: Vec<UavPath>,
-    /// The rendezvous schedule (same order).
+    /// The rendezvous schedule (same order), speed profiles after the separation stage.
     pub schedule: Schedule,
+    /// The separation stage: every pair's closest approach and the conflicts.
+    pub separation: SeparationStage,
     /// Independent checks (same order).
     pub checks: Vec<UavCheck>,
     /// The simulated flight.
     pub simulation: Simulation,
+    /// The UAVs that could not be planned, in scenario order.
+    pub failures: Vec<UavFailure>,
 }
 
 impl MissionPlan {
-    /// Every verification passed and no simulated sample entered a threat.
+    /// Every UAV was planned, every verification passed, no simulated sample entered a
+    /// threat, and every pair keeps the separation.
     pub fn verified(&self) -> bool {
+        self.failures.is_empty() && self.separation.held() && self.paths_verified()
+    }
+
+    /// Every planned UAV's checks passed and no simulated sample entered a threat.
+    pub fn paths_verified(&self) -> bool {
         self.checks.iter().all(UavCheck::passed)
             && self
                 .simulation
                 .flights
                 .iter()
                 .all(|f| f.samples_in_threat == 0)
+    }
+
+    /// The plan is incomplete: a UAV failed or a pair could not be separated (the command
+    /// exits with the "no feasible plan" code).
+    pub fn is_partial(&self) -> bool {
+        !(self.failures.is_empty() && self.separation.held())
+    }
+
+    /// Every reason the plan is incomplete: each failed UAV's error, then each pair that
+    /// could not be separated ([`PipelineError::NotSeparated`]).
+    pub fn problems(&self) -> impl Iterator<Item = &PipelineError> {
+        self.failures
+            .iter()
+            .map(|f| &f.error)
+            .chain(&self.separation.unresolved)
     }
 }
 
@@ -194,6 +312,8 @@ pub enum Progress<'a> {
 pub enum Stage {
     /// The cooperative rendezvous.
     Rendezvous,
+    /// The separation between UAVs (speed profiles).
+    Separation,
     /// The independent verification.
     Verification,
     /// The flight simulation.
@@ -205,16 +325,21 @@ impl Stage {
     pub fn name(self) -> &'static str {
         match self {
             Stage::Rendezvous => "rendezvous",
+            Stage::Separation => "separation",
             Stage::Verification => "verification",
             Stage::Simulation => "simulation",
         }
     }
 }
 
-/// Plans, coordinates, verifies and simulates `scenario`.
+/// Plans, coordinates, separates, verifies and simulates `scenario`.
+///
+/// A UAV that fails (planning, smoothing, rendezvous) is left out and listed in
+/// [`MissionPlan::failures`] with its typed cause; the others are planned without it.
 ///
 /// # Errors
-/// [`PipelineError`]: a planner or path failure naming the UAV, or an infeasible rendezvous.
+/// [`PipelineError`]: planner settings or options rejected, arrival times that cannot be
+/// computed, or [`PipelineError::NoUavPlanned`] when every UAV failed.
 pub fn plan_mission(
     scenario: &ValidScenario,
     options: &PipelineOptions,
@@ -246,9 +371,24 @@ pub fn plan_mission_observed(
     observer(Progress::PlanningStarted {
         uavs: scenario.uavs().len(),
     });
-    let paths = plan::plan_paths(scenario, options.swarm_objective, observer)?;
+    let planned = plan::plan_paths(scenario, options.swarm_objective, observer)?;
+    let mut failures = Vec::new();
+    let mut paths = Vec::with_capacity(planned.len());
+    for (uav, result) in scenario.uavs().iter().zip(planned) {
+        match result {
+            Ok(path) => paths.push(path),
+            Err(e) => failures.push(UavFailure::new(&uav.uav_id, e)),
+        }
+    }
     observer(Progress::Stage(Stage::Rendezvous));
-    let schedule = coordinate_arrival(scenario, &paths)?;
+    let (mut schedule, paths) = coordinate_arrival(scenario, paths, &mut failures)?;
+    if paths.is_empty() {
+        return Err(PipelineError::NoUavPlanned { failures });
+    }
+    // Scenario order, whatever the stage each UAV failed at.
+    failures.sort_by_key(|f| scenario.uav(&f.uav_id).map_or(usize::MAX, |u| u.index));
+    observer(Progress::Stage(Stage::Separation));
+    let separation = separate::separate_uavs(scenario, &mut schedule)?;
     observer(Progress::Stage(Stage::Verification));
     let checks = verify::verify_all(scenario, &schedule);
     observer(Progress::Stage(Stage::Simulation));
@@ -257,23 +397,44 @@ pub fn plan_mission_observed(
         scenario_name: scenario.name().to_owned(),
         paths,
         schedule,
+        separation,
         checks,
         simulation,
+        failures,
     })
 }
 
-/// The rendezvous stage: every UAV's leg from its flyable chain, coordinated in the arrival
-/// mode of the scenario with the stream after every UAV's planning stream.
+/// The rendezvous stage: every planned UAV's leg from its flyable chain, coordinated in the
+/// arrival mode of the scenario with the stream after every UAV's planning stream (one
+/// stream forked per leg, in order, as [`sead_rendezvous::coordinate`] does). A UAV whose
+/// leg or maneuver fails joins `failures`; the schedule and the paths returned hold the
+/// others.
 fn coordinate_arrival(
     scenario: &ValidScenario,
-    paths: &[UavPath],
-) -> Result<Schedule, PipelineError> {
-    let legs = scenario
-        .uavs()
-        .iter()
-        .zip(paths)
-        .map(|(uav, p)| Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe))
-        .collect::<Result<Vec<_>, _>>()?;
+    paths: Vec<UavPath>,
+    failures: &mut Vec<UavFailure>,
+) -> Result<(Schedule, Vec<UavPath>), PipelineError> {
+    let mut legs = Vec::with_capacity(paths.len());
+    let mut kept = Vec::with_capacity(paths.len());
+    for p in paths {
+        let Some(uav) = scenario.uav(&p.uav_id) else {
+            continue;
+        };
+        match Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe) {
+            Ok(leg) => {
+                legs.push(leg);
+                kept.push(p);
+            }
+            Err(e) => failures.push(UavFailure::new(&uav.uav_id, e.into())),
+        }
+    }
+    let empty = Schedule {
+        reference_s: 0.0,
+        uavs: Vec::new(),
+    };
+    if legs.is_empty() {
+        return Ok((empty, kept));
+    }
     // Maneuvers are checked against the field of the UAV with the largest safety radius: one
     // field serves the whole team, and a larger margin is only more conservative.
     let widest = scenario
@@ -290,85 +451,35 @@ fn coordinate_arrival(
     let no_threats = ThreatField::new(Vec::new());
     let rendezvous_field = widest.unwrap_or(&no_threats);
     let mut rng = derive_rng(scenario.planner().seed, scenario.uavs().len() as u64);
-    Ok(coordinate(
-        &legs,
-        scenario.arrival(),
-        rendezvous_field,
-        &mut rng,
-    )?)
-}
-
-impl fmt::Display for MissionPlan {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "Mission plan: {}", self.scenario_name)?;
-        writeln!(
-            f,
-            "ETA (common reference time): {:.3} s",
-            self.schedule.reference_s
-        )?;
-        writeln!(f)?;
-        writeln!(
-            f,
-            "| UAV | planner | nodes | polyline km | DPL km | maneuver | flown km | speed m/s | arrival s | ETA error s | verified |"
-        )?;
-        writeln!(f, "|---|---|---|---|---|---|---|---|---|---|---|")?;
-        for ((p, s), c) in self.paths.iter().zip(&self.schedule.uavs).zip(&self.checks) {
-            writeln!(
-                f,
-                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.2} | {:.3} | {} | {} |",
-                p.uav_id,
-                p.planner,
-                p.waypoints.len(),
-                p.polyline_length_m / 1000.0,
-                p.chain.length_m() / 1000.0,
-                maneuver_text(&s.maneuver),
-                s.path.length_m() / 1000.0,
-                s.speed_mps,
-                s.arrival_s,
-                crate::summary::seconds_text(s.eta_error_s),
-                if c.passed() { "yes" } else { "NO" },
-            )?;
-        }
-        writeln!(f)?;
-        let sim = &self.simulation;
-        let inside: usize = sim.flights.iter().map(|fl| fl.samples_in_threat).sum();
-        let samples: usize = sim.flights.iter().map(|fl| fl.samples).sum();
-        let min_clear = sim
-            .flights
-            .iter()
-            .map(|fl| fl.min_clearance_m)
-            .fold(f64::INFINITY, f64::min);
-        writeln!(
-            f,
-            "Simulation: {samples} samples at {} s, {inside} inside a threat, smallest clearance {:.1} m",
-            sim.step_s, min_clear
-        )?;
-        if let Some((d, a, b)) = &sim.closest_approach {
-            writeln!(f, "Closest approach between UAVs: {d:.1} m ({a} and {b})")?;
-        }
-        writeln!(
-            f,
-            "Verification: {}",
-            if self.verified() {
-                "every path is continuous, threat-free (exact), flyable at its speed, and arrives on time"
-            } else {
-                "FAILED (see the table)"
+    let params = RendezvousParams::default();
+    let mode = arrival_of_planned(scenario.arrival(), &legs);
+    let (reference_s, targets) = target_times_s(&legs, &mode, params.reference_s)?;
+    let streams: Vec<SwarmRng> = legs.iter().map(|_| fork_rng(&mut rng)).collect();
+    let mut uavs = Vec::with_capacity(legs.len());
+    let mut paths = Vec::with_capacity(legs.len());
+    for (((leg, &t), mut uav_rng), path) in legs.iter().zip(&targets).zip(streams).zip(kept) {
+        match arrive_at(leg, t, rendezvous_field, &params, &mut uav_rng) {
+            Ok(s) => {
+                uavs.push(s);
+                paths.push(path);
             }
-        )
+            Err(e) => failures.push(UavFailure::new(leg.uav_id(), e.into())),
+        }
     }
+    Ok((Schedule { reference_s, uavs }, paths))
 }
 
-fn maneuver_text(m: &sead_rendezvous::Maneuver) -> String {
-    use sead_rendezvous::Maneuver;
-    match m {
-        Maneuver::SpeedControl { .. } => "speed".to_owned(),
-        Maneuver::Circling {
-            loops, radius_m, ..
-        } => {
-            format!("circling x{loops} (r {:.0} m)", radius_m)
-        }
-        Maneuver::Detour { extra_length_m, .. } => {
-            format!("detour +{:.3} km", extra_length_m / 1000.0)
-        }
+/// The arrival mode restricted to the UAVs that have a leg (offsets of failed UAVs
+/// dropped).
+fn arrival_of_planned(mode: &ArrivalMode, legs: &[Leg]) -> ArrivalMode {
+    match mode {
+        ArrivalMode::Offsets { offsets_s } => ArrivalMode::Offsets {
+            offsets_s: offsets_s
+                .iter()
+                .filter(|(id, _)| legs.iter().any(|l| l.uav_id() == id.as_str()))
+                .map(|(id, &o)| (id.clone(), o))
+                .collect(),
+        },
+        other => other.clone(),
     }
 }

@@ -60,12 +60,16 @@ pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective
     }
 }
 
-/// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]).
+/// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]): one
+/// result per UAV, in scenario order (a UAV's failure does not stop the others).
+///
+/// # Errors
+/// [`PipelineError::PlannerConfig`] when the planner rejects its settings.
 pub(super) fn plan_paths(
     scenario: &ValidScenario,
     swarm_objective: PathObjective,
     observer: &(dyn Fn(Progress<'_>) + Sync),
-) -> Result<Vec<UavPath>, PipelineError> {
+) -> Result<Vec<Result<UavPath, PipelineError>>, PipelineError> {
     let settings = scenario.planner();
     // Planners are immutable and Sync: one serves every UAV.
     let planner = build_planner(settings.method, &planner_config(settings, swarm_objective))
@@ -74,9 +78,8 @@ pub(super) fn plan_paths(
             source,
         })?;
     let hint = rescue_hint(settings.method, swarm_objective);
-    // Collect every outcome first so that the error reported is the first UAV's in scenario
-    // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
-    scenario
+    // Every outcome, in scenario order whatever the thread count.
+    Ok(scenario
         .uavs()
         .par_iter()
         .map(|uav| {
@@ -87,9 +90,7 @@ pub(super) fn plan_paths(
             });
             planned
         })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .collect()
+        .collect())
 }
 
 /// What to try when the smoothed path through a planner's waypoints enters a threat.

@@ -17,6 +17,10 @@ pub struct UavFlight {
     pub samples_in_threat: usize,
     /// Smallest point clearance to any threat over the samples, metres.
     pub min_clearance_m: f64,
+    /// Where the smallest clearance occurs (the first such sample).
+    pub min_clearance_at: Point2,
+    /// When, seconds after take-off.
+    pub min_clearance_time_s: f64,
     /// Simulated arrival time, seconds.
     pub arrival_s: f64,
 }
@@ -28,8 +32,9 @@ pub struct Simulation {
     pub step_s: f64,
     /// One flight per UAV, in scenario order.
     pub flights: Vec<UavFlight>,
-    /// Closest distance between two airborne UAVs at the same time, metres, and who
-    /// (`None` with fewer than two UAVs).
+    /// Closest sampled distance between two airborne UAVs at the same time, metres, and who
+    /// (`None` with fewer than two UAVs): an independent cross-check of the certified
+    /// closest approaches of [`super::SeparationStage`].
     pub closest_approach: Option<(f64, String, String)>,
 }
 
@@ -45,7 +50,7 @@ fn position_at(prims: &[Primitive], starts_m: &[f64], cursor: &mut usize, s_m: f
         .unwrap_or_default()
 }
 
-/// Flies every UAV at its scheduled speed with a fixed time step.
+/// Flies every UAV along its speed profile with a fixed time step.
 pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simulation {
     let tracks: Vec<Vec<Point2>> = schedule
         .uavs
@@ -63,34 +68,42 @@ pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f6
             (0..=steps)
                 .map(|k| {
                     let t = (k as f64 * step_s).min(s.arrival_s);
-                    position_at(prims, &starts_m, &mut cursor, t * s.speed_mps)
+                    position_at(prims, &starts_m, &mut cursor, s.profile.distance_at_m(t))
                 })
                 .collect()
         })
         .collect();
 
-    let flights = scenario
-        .uavs()
+    let flights = schedule
+        .uavs
         .iter()
-        .zip(&schedule.uavs)
         .zip(&tracks)
-        .map(|((uav, s), track)| {
-            let field = uav.threat_field();
+        .filter_map(|(s, track)| {
+            let field = scenario.uav(&s.uav_id)?.threat_field();
             let mut samples_in_threat = 0;
             let mut min_clearance_m = f64::INFINITY;
-            for &p in track {
+            let mut min_clearance_at = Point2::default();
+            let mut min_clearance_time_s = 0.0;
+            for (k, &p) in track.iter().enumerate() {
                 if field.contains(p) {
                     samples_in_threat += 1;
                 }
-                min_clearance_m = min_clearance_m.min(field.clearance_m(p));
+                let d = field.clearance_m(p);
+                if d < min_clearance_m {
+                    min_clearance_m = d;
+                    min_clearance_at = p;
+                    min_clearance_time_s = (k as f64 * step_s).min(s.arrival_s);
+                }
             }
-            UavFlight {
-                uav_id: uav.uav_id.clone(),
+            Some(UavFlight {
+                uav_id: s.uav_id.clone(),
                 samples: track.len(),
                 samples_in_threat,
                 min_clearance_m,
+                min_clearance_at,
+                min_clearance_time_s,
                 arrival_s: s.arrival_s,
-            }
+            })
         })
         .collect();
 

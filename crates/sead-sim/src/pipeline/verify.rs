@@ -1,7 +1,7 @@
 //! The verification stage: every UAV's final path checked from its primitives alone.
 
 use sead_geom::{Pose2, Primitive, ThreatField, angle};
-use sead_rendezvous::Schedule;
+use sead_rendezvous::{Schedule, SpeedProfile};
 
 use super::{ARRIVAL_TOLERANCE_S, HEADING_TOLERANCE_RAD, POSITION_TOLERANCE_M};
 use crate::scenario::{ValidScenario, ValidUav};
@@ -21,11 +21,14 @@ pub struct UavCheck {
     pub end_heading_error_rad: f64,
     /// Length inside the threats (inflated by the UAV's safety radius), metres (exact).
     pub exposure_m: f64,
-    /// The scheduled speed lies in `[v_min, v_max]`.
+    /// Every speed of the profile lies in `[v_min, v_max]`.
     pub speed_in_range: bool,
-    /// Smallest arc radius minus `v / omega` at the speed flown, metres (>= 0 is flyable).
+    /// Smallest over the arcs of radius minus `v / omega` at the fastest speed flown on the
+    /// arc, metres (>= 0 is flyable).
     pub turn_radius_slack_m: f64,
-    /// |length / speed - target arrival|, seconds.
+    /// |profile length - path length|, metres (the profile covers the path).
+    pub profile_gap_m: f64,
+    /// |time to fly the profile - target arrival|, seconds.
     pub arrival_error_s: f64,
 }
 
@@ -39,19 +42,26 @@ impl UavCheck {
             && self.exposure_m == 0.0
             && self.speed_in_range
             && self.turn_radius_slack_m >= -POSITION_TOLERANCE_M
+            && self.profile_gap_m <= POSITION_TOLERANCE_M
             && self.arrival_error_s <= ARRIVAL_TOLERANCE_S
     }
 }
 
 /// Checks every UAV's scheduled path against its threat field ([`ValidUav::threat_field`]).
 pub(super) fn verify_all(scenario: &ValidScenario, schedule: &Schedule) -> Vec<UavCheck> {
-    scenario
-        .uavs()
+    schedule
+        .uavs
         .iter()
-        .zip(&schedule.uavs)
-        .map(|(uav, s)| {
+        .filter_map(|s| {
+            let uav = scenario.uav(&s.uav_id)?;
             let field = uav.threat_field();
-            verify(uav, field, s.primitives(), s.speed_mps, s.target_arrival_s)
+            Some(verify(
+                uav,
+                field,
+                s.primitives(),
+                &s.profile,
+                s.target_arrival_s,
+            ))
         })
         .collect()
 }
@@ -61,7 +71,7 @@ fn verify(
     uav: &ValidUav,
     field: &ThreatField,
     prims: &[Primitive],
-    speed_mps: f64,
+    profile: &SpeedProfile,
     target_arrival_s: f64,
 ) -> UavCheck {
     let mut max_gap_m: f64 = 0.0;
@@ -80,13 +90,7 @@ fn verify(
         _ => (f64::INFINITY, f64::INFINITY, f64::INFINITY),
     };
     let exposure_m: f64 = prims.iter().map(|p| field.exposure_m(p)).sum();
-    let min_radius_m = prims
-        .iter()
-        .filter_map(|p| match p {
-            Primitive::Arc(a) if a.length_m() > 0.0 => Some(a.radius_m),
-            _ => None,
-        })
-        .fold(f64::INFINITY, f64::min);
+    let turn_radius_slack_m = turn_radius_slack_m(uav, prims, profile);
     let length_m: f64 = prims.iter().map(Primitive::length_m).sum();
     UavCheck {
         uav_id: uav.uav_id.clone(),
@@ -95,8 +99,35 @@ fn verify(
         end_error_m,
         end_heading_error_rad,
         exposure_m,
-        speed_in_range: uav.airframe.allows_speed(speed_mps),
-        turn_radius_slack_m: min_radius_m - uav.airframe.radius_at(speed_mps),
-        arrival_error_s: (length_m / speed_mps - target_arrival_s).abs(),
+        speed_in_range: !profile.sections().is_empty() && profile.within(&uav.airframe),
+        turn_radius_slack_m,
+        profile_gap_m: (profile.length_m() - length_m).abs(),
+        arrival_error_s: (profile.duration_s() - target_arrival_s).abs(),
     }
+}
+
+/// Smallest `radius - v / omega` over the arcs, `v` the fastest speed of any profile section
+/// that overlaps the arc (infinite without arcs).
+fn turn_radius_slack_m(uav: &ValidUav, prims: &[Primitive], profile: &SpeedProfile) -> f64 {
+    let mut slack = f64::INFINITY;
+    let mut arc_start_m = 0.0;
+    for p in prims {
+        let len = p.length_m();
+        if let Primitive::Arc(a) = p
+            && len > 0.0
+        {
+            let mut section_start_m = 0.0;
+            let mut fastest: f64 = 0.0;
+            for sec in profile.sections() {
+                let section_end_m = section_start_m + sec.length_m;
+                if section_end_m > arc_start_m && section_start_m < arc_start_m + len {
+                    fastest = fastest.max(sec.speed_mps);
+                }
+                section_start_m = section_end_m;
+            }
+            slack = slack.min(a.radius_m - uav.airframe.radius_at(fastest));
+        }
+        arc_start_m += len;
+    }
+    slack
 }

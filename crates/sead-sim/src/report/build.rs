@@ -2,17 +2,20 @@
 
 use sead_geom::{Point2, Pose2, Primitive, ThreatField};
 use sead_ppg::PathObjective;
-use sead_rendezvous::{Maneuver, UavSchedule};
+use sead_rendezvous::{Maneuver, SpeedProfile, UavSchedule};
 
 use super::{
-    AirframeReport, CheckReport, ClearanceReport, ClosestApproach, FORMAT_VERSION, Generator,
-    ManeuverReport, Outcome, Override, PathPiece, PlanningStatistics, PointReport, PoseReport,
-    Report, RunSettings, ScenarioEcho, SpeedSection, SwarmObjective, TimeWindowReport,
-    TurnDirection, UavReport, UavStatistics, scenario_sha256,
+    AirframeReport, CheckReport, ClearanceReport, ClosestApproach, ConflictReport, FORMAT_VERSION,
+    FailedUavReport, Generator, ManeuverReport, Outcome, Override, PathPiece, PlanningStatistics,
+    PointReport, PoseReport, Report, RunSettings, ScenarioEcho, SpeedChangeReport, SpeedSection,
+    SwarmObjective, TimeWindowReport, TurnDirection, UavReport, UavStatistics, UavStatus,
+    scenario_sha256,
 };
-use crate::pipeline::{MissionPlan, PipelineOptions, UavCheck, UavFlight, UavPath};
+use crate::pipeline::{
+    MissionPlan, PipelineError, PipelineOptions, UavCheck, UavFlight, UavPath, error_chain,
+};
 use crate::scenario::{Scenario, ValidScenario, ValidUav};
-use crate::trajectory::{FlightSample, sample_flight};
+use crate::trajectory::{FlightSample, sample_profiled_flight};
 
 /// What a report is built from.
 #[derive(Clone, Copy, Debug)]
@@ -27,8 +30,6 @@ pub struct ReportInput<'a> {
     pub options: &'a PipelineOptions,
     /// The command-line overrides applied.
     pub overrides: &'a [Override],
-    /// The separation required between two flying UAVs, metres.
-    pub min_separation_m: Option<f64>,
     /// The planned mission.
     pub plan: &'a MissionPlan,
 }
@@ -58,26 +59,56 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .schedule
         .uavs
         .iter()
-        .map(|s| sample_flight(s.primitives(), s.speed_mps, s.arrival_s, step_s))
+        .map(|s| sample_profiled_flight(s.primitives(), &s.profile, s.arrival_s, step_s))
         .collect();
-    let uavs: Vec<UavReport> = input
-        .scenario
-        .uavs()
+    // UAVs of a pair that could not be separated are not verified.
+    let unseparated: Vec<&str> = plan
+        .separation
+        .unresolved
         .iter()
-        .zip(&plan.paths)
+        .flat_map(|e| match e {
+            PipelineError::NotSeparated { uav_a, uav_b, .. } => {
+                vec![uav_a.as_str(), uav_b.as_str()]
+            }
+            _ => Vec::new(),
+        })
+        .collect();
+    let uavs: Vec<UavReport> = plan
+        .paths
+        .iter()
         .zip(&plan.schedule.uavs)
         .zip(&plan.checks)
         .zip(&plan.simulation.flights)
         .zip(&flights)
-        .map(|(((((uav, path), sched), check), flight), samples)| {
-            uav_report(
+        .filter_map(|((((path, sched), check), flight), samples)| {
+            let uav = input.scenario.uav(&path.uav_id)?;
+            let mut report = uav_report(
                 uav,
                 path,
                 sched,
                 (check, flight),
                 samples,
                 uav.threat_field(),
-            )
+            );
+            if unseparated.contains(&uav.uav_id.as_str()) {
+                report.status = UavStatus::NotVerified;
+            }
+            Some(report)
+        })
+        .collect();
+    let failed_uavs = plan
+        .failures
+        .iter()
+        .map(|f| FailedUavReport {
+            uav_id: f.uav_id.clone(),
+            target_id: input
+                .scenario
+                .uav(&f.uav_id)
+                .map(|u| u.target_id.clone())
+                .unwrap_or_default(),
+            status: UavStatus::Failed,
+            stage: f.stage.name().to_owned(),
+            cause: error_chain(&f.error),
         })
         .collect();
     let samples: usize = plan.simulation.flights.iter().map(|f| f.samples).sum();
@@ -96,16 +127,7 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         iterations: plan.paths.iter().map(|p| p.stats.iterations).sum(),
         maneuver_tries: plan.schedule.uavs.iter().map(|s| u64::from(s.tries)).sum(),
     };
-    let ids: Vec<&str> = plan
-        .schedule
-        .uavs
-        .iter()
-        .map(|s| s.uav_id.as_str())
-        .collect();
-    let approaches = closest_approaches(&ids, &flights);
-    let separation_held = input
-        .min_separation_m
-        .is_none_or(|d| approaches.iter().all(|c| c.distance_m >= d));
+    let separation_held = plan.separation.held();
     let report = Report {
         format_version: FORMAT_VERSION,
         generator: Generator::this_crate(),
@@ -126,11 +148,12 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
                 _ => SwarmObjective::DubinsChain,
             },
             simulation_step_s: step_s,
-            min_separation_m: input.min_separation_m,
+            separation_m: input.scenario.separation_m(),
             overrides: input.overrides.to_vec(),
         },
         outcome: Outcome {
-            verified: plan.verified() && separation_held,
+            verified: plan.verified(),
+            complete: !plan.is_partial(),
             separation_held,
             reference_time_s: plan.schedule.reference_s,
             max_eta_error_s: plan.schedule.max_eta_error_s(),
@@ -139,7 +162,9 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
             samples_in_threat,
         },
         uavs,
-        closest_approaches: approaches,
+        failed_uavs,
+        closest_approaches: closest_approaches(plan),
+        conflicts: conflicts(plan),
         statistics,
     };
     (report, flights)
@@ -155,9 +180,15 @@ fn uav_report(
 ) -> UavReport {
     let dpl_before_m = path.chain.length_m();
     let original = path.chain.primitives();
+    let passed = check.passed() && flight.samples_in_threat == 0;
     UavReport {
         uav_id: uav.uav_id.clone(),
         target_id: uav.target_id.clone(),
+        status: if passed {
+            UavStatus::Verified
+        } else {
+            UavStatus::NotVerified
+        },
         airframe: AirframeReport {
             speed_min_mps: uav.airframe.min_speed_mps(),
             speed_max_mps: uav.airframe.max_speed_mps(),
@@ -177,25 +208,25 @@ fn uav_report(
             t_max_s: uav.airframe.max_time_s(dpl_before_m),
         },
         maneuver: maneuver_report(&sched.maneuver, &original, sched.added_length_m()),
-        speed_profile: vec![SpeedSection {
-            from_s: 0.0,
-            to_s: sched.arrival_s,
-            speed_mps: sched.speed_mps,
-        }],
-        path: path_pieces(sched.primitives(), sched.speed_mps),
+        speed_profile: speed_sections(&sched.profile),
+        path: path_pieces(sched.primitives(), &sched.profile),
         target_arrival_s: sched.target_arrival_s,
         arrival_s: sched.arrival_s,
         eta_error_s: sched.eta_error_s,
         min_clearance: min_clearance(samples, field),
         check: CheckReport {
-            passed: check.passed() && flight.samples_in_threat == 0,
+            passed,
             max_gap_m: check.max_gap_m,
             start_error_m: check.start_error_m,
             end_error_m: check.end_error_m,
             end_heading_error_rad: check.end_heading_error_rad,
             exposure_m: check.exposure_m,
             speed_in_range: check.speed_in_range,
-            turn_radius_slack_m: check.turn_radius_slack_m,
+            turn_radius_slack_m: check
+                .turn_radius_slack_m
+                .is_finite()
+                .then_some(check.turn_radius_slack_m),
+            profile_gap_m: check.profile_gap_m,
             arrival_error_s: check.arrival_error_s,
             samples: flight.samples,
             samples_in_threat: flight.samples_in_threat,
@@ -283,13 +314,32 @@ fn point_along(prims: &[Primitive], s_m: f64) -> Point2 {
     prims.last().map(Primitive::end_point).unwrap_or_default()
 }
 
-/// The flown primitives with their start times at `speed_mps`.
-fn path_pieces(prims: &[Primitive], speed_mps: f64) -> Vec<PathPiece> {
+/// The constant-speed sections of `profile` in time.
+fn speed_sections(profile: &SpeedProfile) -> Vec<SpeedSection> {
+    let mut from_s = 0.0;
+    profile
+        .sections()
+        .iter()
+        .map(|sec| {
+            let to_s = from_s + sec.duration_s();
+            let section = SpeedSection {
+                from_s,
+                to_s,
+                speed_mps: sec.speed_mps,
+            };
+            from_s = to_s;
+            section
+        })
+        .collect()
+}
+
+/// The flown primitives with their start times along `profile`.
+fn path_pieces(prims: &[Primitive], profile: &SpeedProfile) -> Vec<PathPiece> {
     let mut start_m = 0.0;
     prims
         .iter()
         .map(|p| {
-            let start_time_s = start_m / speed_mps;
+            let start_time_s = profile.time_at_s(start_m);
             let length_m = p.length_m();
             start_m += length_m;
             match *p {
@@ -317,29 +367,71 @@ fn path_pieces(prims: &[Primitive], speed_mps: f64) -> Vec<PathPiece> {
         .collect()
 }
 
-/// The closest approach of every pair, over the samples where both fly.
-fn closest_approaches(ids: &[&str], flights: &[Vec<FlightSample>]) -> Vec<ClosestApproach> {
-    let mut out = Vec::new();
-    for i in 0..flights.len() {
-        for j in i + 1..flights.len() {
-            let mut best: Option<ClosestApproach> = None;
-            for (a, b) in flights[i].iter().zip(&flights[j]) {
-                let d = a.position.distance(b.position);
-                if best.as_ref().is_none_or(|c| d < c.distance_m) {
-                    best = Some(ClosestApproach {
-                        uav_a: ids[i].to_owned(),
-                        uav_b: ids[j].to_owned(),
-                        distance_m: d,
-                        time_s: a.t_s,
-                        a_at: a.position.into(),
-                        b_at: b.position.into(),
-                    });
-                }
-            }
-            out.extend(best);
-        }
-    }
-    out
+/// The certified closest approach of every pair of planned UAVs.
+fn closest_approaches(plan: &MissionPlan) -> Vec<ClosestApproach> {
+    plan.separation
+        .approaches
+        .iter()
+        .map(|p| ClosestApproach {
+            uav_a: p.uav_a.clone(),
+            uav_b: p.uav_b.clone(),
+            distance_m: p.approach.distance_m,
+            lower_bound_m: p.approach.lower_bound_m,
+            time_s: p.approach.time_s,
+            a_at: p.approach.a_at.into(),
+            b_at: p.approach.b_at.into(),
+        })
+        .collect()
+}
+
+/// The conflicts resolved, then those left.
+fn conflicts(plan: &MissionPlan) -> Vec<ConflictReport> {
+    let sep = &plan.separation;
+    let resolved = sep.resolved.iter().map(|r| ConflictReport {
+        uav_a: r.conflict.uav_a.clone(),
+        uav_b: r.conflict.uav_b.clone(),
+        distance_m: r.conflict.approach.lower_bound_m,
+        shortfall_m: sep.separation_m - r.conflict.approach.lower_bound_m,
+        time_s: r.conflict.approach.time_s,
+        a_at: r.conflict.approach.a_at.into(),
+        b_at: r.conflict.approach.b_at.into(),
+        resolution: Some(SpeedChangeReport {
+            uav_id: r.changed_uav.clone(),
+            split_m: r.split_m,
+            first_mps: r.first_mps,
+            second_mps: r.second_mps,
+            after_m: r.after_m,
+        }),
+    });
+    let unresolved = sep.unresolved.iter().filter_map(|e| match e {
+        PipelineError::NotSeparated {
+            uav_a,
+            uav_b,
+            distance_m,
+            shortfall_m,
+            time_s,
+            a_at_m,
+            b_at_m,
+            ..
+        } => Some(ConflictReport {
+            uav_a: uav_a.clone(),
+            uav_b: uav_b.clone(),
+            distance_m: *distance_m,
+            shortfall_m: *shortfall_m,
+            time_s: *time_s,
+            a_at: PointReport {
+                x_m: a_at_m[0],
+                y_m: a_at_m[1],
+            },
+            b_at: PointReport {
+                x_m: b_at_m[0],
+                y_m: b_at_m[1],
+            },
+            resolution: None,
+        }),
+        _ => None,
+    });
+    resolved.chain(unresolved).collect()
 }
 
 impl PathPiece {

@@ -4,8 +4,9 @@
 //! used, per UAV the waypoints, the flown path as primitives with their start times, the
 //! maneuver, the speed profile, the path length (DPL) before and after the rendezvous, the
 //! arrival time and error, the smallest threat clearance and where it occurs, the
-//! verification; then the closest approach of every pair of UAVs and the planning
-//! statistics. `sead schema --report` prints its JSON schema ([`json_schema`]).
+//! verification and its status; the UAVs that failed with their causes; then the certified
+//! closest approach of every pair of UAVs, the separation conflicts and what resolved them,
+//! and the planning statistics. `sead schema --report` prints its JSON schema ([`json_schema`]).
 //!
 //! The file is deterministic: the same scenario and seed give the same bytes on any number
 //! of threads. Fields are written in the order of the structs below, numbers in serde_json's
@@ -27,7 +28,7 @@ use crate::scenario::{PlannerSettings, Scenario};
 
 /// The version of the report format written by this crate. It changes when a field is
 /// removed or changes meaning; readers reject other versions.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// The report of one planned mission (`report.json`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -42,11 +43,16 @@ pub struct Report {
     pub settings: RunSettings,
     /// The mission's outcome.
     pub outcome: Outcome,
-    /// One entry per UAV, in scenario order.
+    /// One entry per planned UAV, in scenario order.
     pub uavs: Vec<UavReport>,
-    /// The closest approach of every pair of UAVs while both fly, in scenario order of the
-    /// pairs (U1-U2, U1-U3, ..., U2-U3, ...).
+    /// The UAVs that could not be planned, in scenario order, each with its cause.
+    pub failed_uavs: Vec<FailedUavReport>,
+    /// The certified closest approach of every pair of planned UAVs while both fly, in
+    /// scenario order of the pairs (U1-U2, U1-U3, ..., U2-U3, ...).
     pub closest_approaches: Vec<ClosestApproach>,
+    /// Every pair found closer than the separation, and what was done about it (in the
+    /// order handled; unresolved pairs last).
+    pub conflicts: Vec<ConflictReport>,
     /// Totals of the planning statistics over the UAVs.
     pub statistics: PlanningStatistics,
 }
@@ -105,9 +111,9 @@ pub struct RunSettings {
     pub swarm_objective: SwarmObjective,
     /// Time step of the flight simulation and of `trajectory.csv`, seconds.
     pub simulation_step_s: f64,
-    /// The distance two flying UAVs had to keep (`--min-separation-m`), metres; `null` when
-    /// none was required.
-    pub min_separation_m: Option<f64>,
+    /// The distance every pair of flying UAVs had to keep, metres: the scenario's
+    /// `separation_m` (default 100 m), or `--min-separation-m`.
+    pub separation_m: f64,
     /// The command-line options that replaced a scenario value, in the order given.
     pub overrides: Vec<Override>,
 }
@@ -134,11 +140,13 @@ pub struct Override {
 /// The mission's outcome.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Outcome {
-    /// Every verification check held, no simulated sample entered a threat, and the
-    /// required separation (if any) was kept.
+    /// Every UAV was planned, every verification check held, no simulated sample entered a
+    /// threat, and every pair kept the separation.
     pub verified: bool,
-    /// No two UAVs came closer than `settings.min_separation_m` (true when none was
-    /// required).
+    /// Every UAV was planned and every pair separated (`false`: the command exits with the
+    /// "no feasible plan" code; `failed_uavs` and `conflicts` say why).
+    pub complete: bool,
+    /// No two planned UAVs came closer than `settings.separation_m` (certified).
     pub separation_held: bool,
     /// The common reference time: the ETA (simultaneous arrival, paper Eq. 19) or the
     /// sequential reference, seconds.
@@ -181,6 +189,8 @@ pub struct UavReport {
     pub uav_id: String,
     /// The target it attacks.
     pub target_id: String,
+    /// Whether its flight passed every check (`failed` UAVs are in `failed_uavs`).
+    pub status: UavStatus,
     /// Speed range and turn rate.
     pub airframe: AirframeReport,
     /// The start pose.
@@ -209,12 +219,76 @@ pub struct UavReport {
     pub arrival_s: f64,
     /// |arrival - target arrival|, seconds (paper Fig. 23).
     pub eta_error_s: f64,
-    /// The smallest clearance to a threat over the simulated samples; `null` without threats.
+    /// The smallest clearance to a threat (inflated by the safety radius) over the
+    /// simulated samples, and where; `null` without threats.
     pub min_clearance: Option<ClearanceReport>,
     /// The independent verification of the flown path.
     pub check: CheckReport,
     /// Planning statistics.
     pub statistics: UavStatistics,
+}
+
+/// A UAV's status in a report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum UavStatus {
+    /// Planned, and its flight passed every check.
+    Verified,
+    /// Planned, but a check of its flight failed.
+    NotVerified,
+    /// Not planned (see its cause).
+    Failed,
+}
+
+/// A UAV that could not be planned.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct FailedUavReport {
+    /// The UAV.
+    pub uav_id: String,
+    /// The target it was to attack.
+    pub target_id: String,
+    /// Always `failed`.
+    pub status: UavStatus,
+    /// Where it failed: `planning`, `smoothing` or `rendezvous`.
+    pub stage: String,
+    /// Why, with its causes (the message names the UAV and the numbers).
+    pub cause: String,
+}
+
+/// Two UAVs found closer than the separation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ConflictReport {
+    /// The first UAV (earlier in scenario order).
+    pub uav_a: String,
+    /// The second UAV.
+    pub uav_b: String,
+    /// Their certified closest distance when found, metres.
+    pub distance_m: f64,
+    /// How much closer than the separation, metres.
+    pub shortfall_m: f64,
+    /// When, seconds after take-off.
+    pub time_s: f64,
+    /// Where the first UAV is.
+    pub a_at: PointReport,
+    /// Where the second UAV is.
+    pub b_at: PointReport,
+    /// The speed change that resolved it; `null` when no speed profile could.
+    pub resolution: Option<SpeedChangeReport>,
+}
+
+/// A UAV flown at two speeds (keeping its arrival time) to keep the separation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct SpeedChangeReport {
+    /// The UAV whose speed profile changed.
+    pub uav_id: String,
+    /// Arc length of its path where the speed changes, metres.
+    pub split_m: f64,
+    /// Speed before, m/s.
+    pub first_mps: f64,
+    /// Speed after, m/s.
+    pub second_mps: f64,
+    /// The pair's certified closest distance afterwards, metres.
+    pub after_m: f64,
 }
 
 /// Speed range and manoeuvrability of a UAV.
@@ -370,9 +444,11 @@ pub struct CheckReport {
     /// The speed lies in the UAV's range.
     pub speed_in_range: bool,
     /// Smallest arc radius minus the turn radius at the speed flown, metres (>= 0 is
-    /// flyable).
-    pub turn_radius_slack_m: f64,
-    /// |length / speed - target arrival|, seconds.
+    /// flyable); `null` for a path without arcs.
+    pub turn_radius_slack_m: Option<f64>,
+    /// |speed profile length - path length|, metres.
+    pub profile_gap_m: f64,
+    /// |time to fly the speed profile - target arrival|, seconds.
     pub arrival_error_s: f64,
     /// Simulated samples of this flight.
     pub samples: usize,
@@ -399,15 +475,19 @@ pub struct UavStatistics {
     pub best_fitness_per_iteration: Vec<Option<f64>>,
 }
 
-/// The closest approach of two UAVs, over the simulated samples where both fly.
+/// The closest approach of two UAVs while both fly, from their exact paths and speed
+/// profiles (certified: the true closest distance lies in `[lower_bound_m, distance_m]`,
+/// within 1e-3 m).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ClosestApproach {
     /// The first UAV (earlier in scenario order).
     pub uav_a: String,
     /// The second UAV.
     pub uav_b: String,
-    /// Their distance, metres.
+    /// Their distance, attained at `time_s`, metres.
     pub distance_m: f64,
+    /// A certified lower bound of their closest distance, metres.
+    pub lower_bound_m: f64,
     /// When, seconds after take-off.
     pub time_s: f64,
     /// Where the first UAV is.

@@ -45,6 +45,15 @@ pub const PAPER_TABLE3_RON: &str = include_str!("../../scenarios/paper-table3.ro
 /// The origin name used in messages for [`PAPER_TABLE3_RON`].
 pub const PAPER_TABLE3_NAME: &str = "<embedded>/paper-table3.ron";
 
+/// The separation of a scenario that gives none, metres: about four wingspans of a
+/// tactical UAV plus the position error of a GNSS autopilot, well under a turn radius.
+pub const DEFAULT_SEPARATION_M: f64 = 100.0;
+
+/// The safety radius of a UAV when neither it nor the scenario gives one, metres: none,
+/// as in the paper (its threat regions already are the danger zones); the smallest
+/// clearance of every flight is reported so that a path skimming a threat is visible.
+pub const DEFAULT_SAFETY_RADIUS_M: f64 = 0.0;
+
 /// One SEAD mission as written in a scenario file (paper Sec. 2.1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -72,6 +81,15 @@ pub struct Scenario {
     /// When the UAVs must arrive; simultaneous by default (the paper).
     #[serde(default)]
     pub arrival: ArrivalMode,
+    /// The distance every pair of UAVs keeps while both fly, metres (>= 0; default
+    /// [`DEFAULT_SEPARATION_M`], 100 m). Verification measures every pair's closest approach
+    /// with a certified bound; the planner changes speed profiles to keep it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub separation_m: Option<f64>,
+    /// The safety radius of every UAV that does not give its own `safety_radius_m`, metres
+    /// (>= 0; default [`DEFAULT_SAFETY_RADIUS_M`], 0 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub safety_radius_m: Option<f64>,
     /// Where this scenario was read from (not part of the file).
     #[serde(skip)]
     #[schemars(skip)]
@@ -131,7 +149,8 @@ pub struct UavSpec {
     /// Maximum turn rate omega, radians per second (> 0); the turn radius at speed `v` is
     /// `v / omega` (paper Eq. (2)).
     pub turn_rate_radps: f64,
-    /// Extra clearance kept from every threat, metres (>= 0; default none).
+    /// Extra clearance kept from every threat, metres (>= 0; default the scenario's
+    /// `safety_radius_m`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub safety_radius_m: Option<f64>,
 }

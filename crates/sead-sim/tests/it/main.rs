@@ -17,6 +17,9 @@ mod pipeline;
 mod props;
 mod raster;
 mod report;
+#[cfg(feature = "cli")]
+mod safety;
+mod separation;
 
 use std::path::PathBuf;
 

@@ -190,7 +190,7 @@ fn format_json_prints_the_report_alone_and_writes_nothing() {
     let out = small_plan(&dir, &["--format", "json"], None);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(report["format_version"], 1);
+    assert_eq!(report["format_version"], 2);
     assert!(!dir.exists());
 }
 
@@ -225,10 +225,13 @@ fn each_exit_code_has_a_case() {
     ]);
     assert_eq!(out.status.code(), Some(3), "{}", text(&out.stderr));
     assert!(text(&out.stderr).contains("found no threat-free path"));
-    // 4: planned, but two UAVs come closer than the required separation.
+    // 3 also: two UAVs that no speed profile separates (fixtures/safety, tests/it/safety.rs);
+    // and 1: rendezvous points reached at the same time closer than the separation.
     let out = small_plan(&dir, &["--min-separation-m", "5000"], None);
-    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
-    assert!(read(&dir, "summary.md").contains("**not kept**"));
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("closer than the separation 5000 m"));
+    // 4 (planned, but a check of the final primitives or of the simulation failed) is the
+    // safety net of independent verification: no fixture reaches it.
     // --help lists them.
     let help = text(&sead(&["plan", "--help"]).stdout);
     for code in ["0  ", "1  ", "2  ", "3  ", "4  "] {

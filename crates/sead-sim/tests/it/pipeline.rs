@@ -2,7 +2,7 @@
 
 use sead_geom::Primitive;
 use sead_ppg::{InfeasibleReason, PathObjective, PlanStatus};
-use sead_sim::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
+use sead_sim::pipeline::{FailedStage, MissionPlan, PipelineError, PipelineOptions, plan_mission};
 use sead_sim::scenario::{self, PlannerKind, ValidScenario};
 
 fn paper() -> ValidScenario {
@@ -80,7 +80,11 @@ fn another_seed_gives_another_mission() {
     s.planner.seed = 99;
     let other = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
     let base = plan_mission(&paper(), &PipelineOptions::default()).unwrap();
-    assert!(other.verified());
+    // Every path checks out; whether every pair keeps 100 m depends on the paths (with seed
+    // 99, U3 on a detour at its v_min and U4 at its v_max, which sets the ETA, fly side by
+    // side 87 m apart: neither speed can change, so the plan names the pair).
+    assert!(other.paths_verified(), "{other}");
+    assert!(base.verified(), "{base}");
     assert_ne!(fingerprint(&other), fingerprint(&base));
 }
 
@@ -89,8 +93,20 @@ fn ipso_planner_also_gives_a_verified_mission() {
     let mut s = scenario::paper_sead().unwrap();
     s.planner.method = PlannerKind::IpsoPpg;
     let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
-    assert!(plan.verified(), "{plan}");
+    assert!(plan.paths_verified(), "{plan}");
     assert!(plan.paths.iter().all(|p| p.planner == "IPSO-PPG"));
+    // IPSO's U3 and U6 pass each other head-on in the same gap, 22.6 m apart: no speed
+    // profile moves a head-on encounter, so the pair is named, with where, when and how much.
+    for e in &plan.separation.unresolved {
+        let PipelineError::NotSeparated {
+            uav_a, shortfall_m, ..
+        } = e
+        else {
+            panic!("{e}");
+        };
+        assert!(!uav_a.is_empty() && *shortfall_m > 0.0);
+    }
+    assert_eq!(plan.verified(), plan.separation.held());
 }
 
 #[test]
@@ -102,28 +118,39 @@ fn the_paper_polyline_objective_is_reported_when_smoothing_enters_a_threat() {
         ..PipelineOptions::default()
     };
     let two_threads = in_pool(2, || plan_mission(&paper(), &options));
-    match plan_mission(&paper(), &options) {
-        Err(e @ PipelineError::SmoothedPathEntersThreat { .. }) => {
-            let PipelineError::SmoothedPathEntersThreat {
-                uav_id, exposure_m, ..
-            } = &e
-            else {
-                unreachable!()
-            };
-            assert_eq!(uav_id, "U1", "the first failing UAV in scenario order");
-            // The hint fits the case: a swarm planner already, so drop the polyline objective.
-            let text = e.to_string();
-            assert!(text.contains("drop --polyline-objective"), "{text}");
-            assert!(!text.contains("try a swarm planner"), "{text}");
-            assert!(*exposure_m > 0.0);
-            assert!(
-                matches!(two_threads, Err(PipelineError::SmoothedPathEntersThreat { uav_id: ref u, .. }) if u == "U1"),
-                "same error on two threads"
-            );
-        }
-        Ok(plan) => panic!("expected the smoothed path to enter a threat:\n{plan}"),
-        Err(e) => panic!("unexpected error {e}"),
-    }
+    // The UAV fails alone: the others are planned and the plan is partial.
+    let plan = plan_mission(&paper(), &options).unwrap();
+    let failure = plan
+        .failures
+        .first()
+        .unwrap_or_else(|| panic!("expected the smoothed path to enter a threat:\n{plan}"));
+    assert_eq!(
+        failure.uav_id, "U1",
+        "the first failing UAV in scenario order"
+    );
+    assert_eq!(failure.stage, FailedStage::Smoothing);
+    let PipelineError::SmoothedPathEntersThreat { exposure_m, .. } = &failure.error else {
+        panic!("unexpected error {}", failure.error);
+    };
+    // The hint fits the case: a swarm planner already, so drop the polyline objective.
+    let text = failure.error.to_string();
+    assert!(text.contains("drop --polyline-objective"), "{text}");
+    assert!(!text.contains("try a swarm planner"), "{text}");
+    assert!(*exposure_m > 0.0);
+    assert!(plan.is_partial() && !plan.verified());
+    assert!(plan.paths.iter().all(|p| p.uav_id != "U1"));
+    assert_eq!(plan.paths.len() + plan.failures.len(), 8);
+    let ids = |p: &MissionPlan| {
+        p.failures
+            .iter()
+            .map(|f| f.uav_id.clone())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        ids(&two_threads.unwrap()),
+        ids(&plan),
+        "same failures on two threads"
+    );
 }
 
 #[test]
@@ -146,18 +173,25 @@ fn an_rrt_out_of_budget_reports_its_typed_status() {
     let mut s = scenario::paper_sead().unwrap();
     s.planner.method = PlannerKind::Rrt;
     s.planner.rrt.iterations = 1;
+    // Every UAV fails: no mission, and every failure is named.
     match plan_mission(&s.validate().unwrap(), &PipelineOptions::default()) {
-        Err(PipelineError::NoPath {
-            uav_id,
-            planner,
-            status:
-                PlanStatus::Infeasible {
-                    reason: InfeasibleReason::BudgetExhausted { iterations, .. },
-                },
-        }) => {
+        Err(PipelineError::NoUavPlanned { failures }) => {
+            assert_eq!(failures.len(), 8);
+            assert!(failures.iter().all(|f| f.stage == FailedStage::Planning));
+            let PipelineError::NoPath {
+                uav_id,
+                planner,
+                status:
+                    PlanStatus::Infeasible {
+                        reason: InfeasibleReason::BudgetExhausted { iterations, .. },
+                    },
+            } = &failures[0].error
+            else {
+                panic!("unexpected error {}", failures[0].error);
+            };
             assert_eq!(uav_id, "U1");
             assert_eq!(planner, "RRT");
-            assert_eq!(iterations, 1);
+            assert_eq!(*iterations, 1);
         }
         Ok(plan) => panic!("one sample cannot reach the goal:\n{plan}"),
         Err(e) => panic!("unexpected error {e}"),

@@ -21,6 +21,8 @@ const BASE: &str = r#"(
 /// A valid scenario with `n` UAVs at the given starts and speeds.
 fn scenario(starts: &[(f64, f64)], speeds: &[(f64, f64)]) -> Scenario {
     let mut s = parse_str(BASE, "base.ron").unwrap();
+    // Every UAV shares one rendezvous point: no separation between them is asked for.
+    s.separation_m = Some(0.0);
     let uav = s.uavs[0].clone();
     let rv = s.targets[0].rendezvous[0].clone();
     s.uavs.clear();

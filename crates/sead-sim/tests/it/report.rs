@@ -42,7 +42,6 @@ fn build(threads: usize) -> (Report, Vec<Vec<FlightSample>>) {
         scenario: &valid,
         options: &options,
         overrides: &overrides,
-        min_separation_m: None,
         plan: &plan,
     })
 }

@@ -20,6 +20,8 @@ pub(super) struct Checked {
     pub(super) targets: Vec<TargetDraft>,
     /// Each UAV's arrival offset, seconds, in UAV order.
     pub(super) arrival_offsets_s: Vec<f64>,
+    /// The separation every pair keeps, metres.
+    pub(super) separation_m: f64,
 }
 
 /// Builds the checked scenario. Call only when no problem was found: any `None` left in
@@ -68,6 +70,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
         threat_field: ThreatField::new(threats),
         planner: s.planner.clone(),
         arrival: s.arrival.clone(),
+        separation_m: checked.separation_m,
     })
 }
 

@@ -6,13 +6,16 @@
 //! the geodetic origin), [`uavs`] (ids, start poses, speeds, turn rates, safety radii),
 //! [`threats`] (every spec built), [`targets`] (targets and rendezvous points, which assign
 //! the UAVs; then every UAV assigned and outside the threats), [`planner`] (planner settings
-//! and arrival offsets), and, when nothing was wrong, [`assemble`] (the [`ValidScenario`],
+//! and arrival offsets), [`safety`] (the scenario's separation and default safety radius,
+//! checked first; rendezvous points reached at the same time kept apart, checked last),
+//! and, when nothing was wrong, [`assemble`] (the [`ValidScenario`],
 //! with each UAV's threat field inflated by its safety radius).
 
 mod area;
 mod assemble;
 mod checker;
 mod planner;
+mod safety;
 mod targets;
 mod threats;
 mod uavs;
@@ -68,6 +71,7 @@ impl Scenario {
 fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
     let area = area::check_area(s, cx);
     area::check_origin(s, cx);
+    let separation_m = safety::check_margins(s, cx);
     let ids = UavIds::of(s);
     let mut uavs = uavs::check_uavs(s, cx, &ids, area);
     let threats = threats::check_threats(s, cx);
@@ -80,6 +84,7 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
     uavs::check_uavs_placed(s, cx, area, &uavs, &threats);
     planner::check_planner(s, cx);
     let arrival_offsets_s = planner::check_arrival(s, cx, &ids);
+    safety::check_rendezvous_spacing(s, cx, &uavs, &arrival_offsets_s, separation_m);
     if !cx.problems.is_empty() {
         return None;
     }
@@ -89,6 +94,7 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
         threats,
         targets,
         arrival_offsets_s,
+        separation_m: separation_m?,
     };
     assemble::assemble(s, &cx.origin_name, checked)
 }

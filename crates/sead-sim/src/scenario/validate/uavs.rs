@@ -75,7 +75,7 @@ pub(super) struct UavDraft {
     pub(super) start: Option<Pose2>,
     /// Speed range and turn rate, when both checked.
     pub(super) airframe: Option<Airframe>,
-    /// Safety radius, metres (0 when the file gives none).
+    /// Safety radius, metres (the scenario's default when the UAV gives none).
     pub(super) safety_radius_m: Option<f64>,
     /// Its rendezvous point, set by the target step.
     pub(super) assignment: Option<Assignment>,
@@ -125,7 +125,7 @@ pub(super) fn check_uavs(
         );
         let safety_radius_m = match u.safety_radius_m {
             Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
-            None => Some(0.0),
+            None => Some(super::safety::default_safety_radius_m(s)),
         };
         // Both parts checked as Airframe::new checks them, so it cannot fail here.
         let airframe = speed

@@ -117,7 +117,8 @@ pub struct ValidTarget {
 /// and one target; ids unique; every UAV assigned to exactly one rendezvous point; all
 /// numbers finite; sizes, speeds and turn rates positive; `v_min <= v_max`; every threat a
 /// valid [`Threat`]; no start or goal inside any threat (inflated by the UAV's safety
-/// radius); every start, goal and target inside the area.
+/// radius); every start, goal and target inside the area; a separation >= 0, and no two
+/// rendezvous points reached at the same time closer than it.
 #[derive(Clone, Debug)]
 pub struct ValidScenario {
     pub(super) name: String,
@@ -132,6 +133,7 @@ pub struct ValidScenario {
     pub(super) threat_field: ThreatField,
     pub(super) planner: PlannerSettings,
     pub(super) arrival: ArrivalMode,
+    pub(super) separation_m: f64,
 }
 
 impl ValidScenario {
@@ -206,5 +208,11 @@ impl ValidScenario {
     /// The arrival mode (checked: offsets name known UAVs, finite and >= 0).
     pub fn arrival(&self) -> &ArrivalMode {
         &self.arrival
+    }
+
+    /// The distance every pair of UAVs keeps while both fly, metres (the file's
+    /// `separation_m`, or [`DEFAULT_SEPARATION_M`](crate::scenario::DEFAULT_SEPARATION_M)).
+    pub fn separation_m(&self) -> f64 {
+        self.separation_m
     }
 }
