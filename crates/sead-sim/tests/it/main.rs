@@ -19,6 +19,9 @@ mod pipeline;
 mod props;
 mod raster;
 mod report;
+#[cfg(feature = "cli")]
+mod safety;
+mod separation;
 
 use std::path::PathBuf;
 
