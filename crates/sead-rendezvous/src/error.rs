@@ -96,6 +96,20 @@ pub enum RendezvousError {
         /// v_max, m/s.
         max_speed_mps: f64,
     },
+    /// A requested time on target is earlier than some UAVs can arrive.
+    #[error(
+        "the time on target {requested_s:.3} s is too early for {}; the earliest that works is {earliest_s:.3} s",
+        late_text(late)
+    )]
+    TooEarly {
+        /// The requested common time, seconds.
+        requested_s: f64,
+        /// The earliest common time every UAV can make, seconds.
+        earliest_s: f64,
+        /// Every late UAV: its id, the time it must arrive at and its minimum flight time,
+        /// seconds.
+        late: Vec<(String, f64, f64)>,
+    },
     /// No loop point whose whole loop circle clears every threat was found.
     #[error(
         "UAV {uav_id}: no loop point found after {tries} tries ({loops} {} of radius {radius_m:.1} m); every candidate circle enters a threat",
@@ -192,4 +206,13 @@ pub enum RendezvousError {
 /// `singular` for one, `plural` otherwise.
 fn plural(n: u64, singular: &'static str, plural: &'static str) -> &'static str {
     if n == 1 { singular } else { plural }
+}
+
+fn late_text(late: &[(String, f64, f64)]) -> String {
+    late.iter()
+        .map(|(uav, required_s, min_s)| {
+            format!("{uav} (must arrive at {required_s:.3} s, earliest {min_s:.3} s)")
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }

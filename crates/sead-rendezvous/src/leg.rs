@@ -30,6 +30,7 @@ pub struct Leg {
     uav_id: String,
     path: FlightPath,
     airframe: Airframe,
+    launch_s: f64,
 }
 
 impl Leg {
@@ -78,6 +79,7 @@ impl Leg {
             uav_id,
             path,
             airframe,
+            launch_s: 0.0,
         })
     }
 
@@ -105,6 +107,28 @@ impl Leg {
         Self::new(uav_id, path.primitives(), airframe)
     }
 
+    /// The same leg launched at `launch_s` seconds (default 0): the UAV leaves its start
+    /// then, so every time of the leg (T_min, T_max, the arrival) counts from time 0.
+    ///
+    /// # Errors
+    /// [`RendezvousError::InvalidParameter`] for a launch time that is negative or not
+    /// finite.
+    pub fn with_launch_s(mut self, launch_s: f64) -> Result<Self, RendezvousError> {
+        if !(launch_s.is_finite() && launch_s >= 0.0) {
+            return Err(RendezvousError::InvalidParameter {
+                name: "launch_s",
+                reason: format!("must be finite and >= 0, got {launch_s} s"),
+            });
+        }
+        self.launch_s = launch_s;
+        Ok(self)
+    }
+
+    /// Launch time, seconds (0 unless [`Leg::with_launch_s`] set it).
+    pub fn launch_s(&self) -> f64 {
+        self.launch_s
+    }
+
     /// The UAV's name, as used in error messages.
     pub fn uav_id(&self) -> &str {
         &self.uav_id
@@ -125,14 +149,15 @@ impl Leg {
         self.path.length_m()
     }
 
-    /// T_min = D / v_max, seconds (paper Sec. 5.1).
+    /// Earliest arrival, T_min = launch + D / v_max, seconds (paper Sec. 5.1, launch 0).
     pub fn min_time_s(&self) -> f64 {
-        self.airframe.min_time_s(self.length_m())
+        self.launch_s + self.airframe.min_time_s(self.length_m())
     }
 
-    /// T_max = D / v_min, seconds (paper Sec. 5.1).
+    /// Latest arrival by speed control, T_max = launch + D / v_min, seconds (paper Sec. 5.1,
+    /// launch 0).
     pub fn max_time_s(&self) -> f64 {
-        self.airframe.max_time_s(self.length_m())
+        self.launch_s + self.airframe.max_time_s(self.length_m())
     }
 
     /// The maneuver threshold sigma = 4 pi r_max / 5, metres (paper Sec. 5.2.1).

@@ -20,10 +20,15 @@
 //! - **Loop radius r_max.** Eqs. (21)-(22) literally say loops at r_min and radius
 //!   `dD / (2 pi k_c)`, but Table 8 adds `2 pi r_max` (U3: 5.341 km = 2 pi 0.85 km); a loop at
 //!   r_max is flyable at every speed up to v_max, so loops are flown at r_max and the speed
-//!   is re-solved with Eq. (24). If that speed would exceed v_max no loop radius works
-//!   (flyability, `r (omega T - 2 pi k) >= D`, only gets harder below r_max) and a detour is
-//!   used instead; if a detour of `dD < sigma` cannot be found (a path short compared with
-//!   r_max leaves no room), one loop at r_max is used when its speed fits.
+//!   is re-solved with Eq. (24). If that speed would exceed v_max no radius works for those
+//!   `k_c` loops (flyability, `r (omega T - 2 pi k) >= D`, only gets harder below r_max), so
+//!   `k_c - 1` loops are flown at the larger radius `dD / (2 pi (k_c - 1)) >= r_max` that adds
+//!   exactly dD at v_min (any radius of at least `v / omega` is flyable; this is what lets a
+//!   fixed-speed UAV, `v_min = v_max`, circle); only when that is impossible (`dD < 2 pi
+//!   r_max`) or no loop point clears the threats is a detour used. If a detour of
+//!   `dD < sigma` cannot be found (a path short compared with r_max leaves no room), one loop
+//!   at r_max is used when its speed fits. A loop of any radius >= r_max adds at least
+//!   `2 pi r_max`, so a fixed-speed UAV with `dD < 2 pi r_max` can only detour.
 //! - **Loop geometry.** The loop circle is tangent to the path at the loop point (the loop
 //!   starts and ends at the path's pose there), in the path's turning sense on an arc, a
 //!   random sense on a segment; the whole circle is checked with

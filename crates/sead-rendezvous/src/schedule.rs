@@ -31,7 +31,8 @@ pub enum Maneuver {
         loops: u32,
         /// Loop point, arc length on the original path, metres.
         at_m: f64,
-        /// Loop radius, metres (r_max; see the crate docs).
+        /// Loop radius, metres: r_max, or larger when `k_c` loops at r_max would need a
+        /// speed above v_max (see the crate docs).
         radius_m: f64,
         /// Loop sense: counter-clockwise (left) when true.
         counter_clockwise: bool,
@@ -99,6 +100,16 @@ pub enum ArrivalMode {
         /// Arrival offset per UAV id, seconds.
         offsets_s: BTreeMap<String, f64>,
     },
+    /// A requested time on target: UAV `uav_id` arrives at `at_s + offsets_s[uav_id]`
+    /// seconds (missing UAVs and no `offsets_s`: at `at_s`, all together). A UAV that cannot
+    /// make its time is an error naming every such UAV and the earliest time that works.
+    TimeOnTarget {
+        /// The common arrival time, seconds after the start of the mission (launch 0).
+        at_s: f64,
+        /// Arrival offset per UAV id after `at_s`, seconds (finite, >= 0; default none).
+        #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+        offsets_s: BTreeMap<String, f64>,
+    },
 }
 
 impl ArrivalMode {
@@ -109,8 +120,11 @@ impl ArrivalMode {
     /// [`RendezvousError::BadOffset`] for an offset that is negative or not finite, and
     /// [`RendezvousError::UnknownOffsetUav`] for an offset naming no leg's UAV.
     pub fn offsets_s(&self, legs: &[Leg]) -> Result<Vec<f64>, RendezvousError> {
-        let ArrivalMode::Offsets { offsets_s } = self else {
-            return Ok(vec![0.0; legs.len()]);
+        let offsets_s = match self {
+            ArrivalMode::Simultaneous => return Ok(vec![0.0; legs.len()]),
+            ArrivalMode::Offsets { offsets_s } | ArrivalMode::TimeOnTarget { offsets_s, .. } => {
+                offsets_s
+            }
         };
         for (uav_id, &offset_s) in offsets_s {
             if !(offset_s.is_finite() && offset_s >= 0.0) {
@@ -129,6 +143,14 @@ impl ArrivalMode {
             .iter()
             .map(|l| offsets_s.get(l.uav_id()).copied().unwrap_or(0.0))
             .collect())
+    }
+
+    /// The requested common time of [`ArrivalMode::TimeOnTarget`], seconds.
+    pub fn requested_s(&self) -> Option<f64> {
+        match self {
+            ArrivalMode::TimeOnTarget { at_s, .. } => Some(*at_s),
+            _ => None,
+        }
     }
 }
 
@@ -184,9 +206,12 @@ pub struct UavSchedule {
     /// Speed profile: constant along the whole path (every strategy here flies one speed),
     /// m/s.
     pub speed_mps: f64,
+    /// Launch time, seconds (the leg's; 0 unless set): the flight lasts from here to
+    /// `arrival_s`.
+    pub launch_s: f64,
     /// The time it must arrive at, seconds.
     pub target_arrival_s: f64,
-    /// The time it arrives at flying `path` at `speed_mps`, seconds.
+    /// The time it arrives at flying `path` at `speed_mps` from `launch_s`, seconds.
     pub arrival_s: f64,
     /// |arrival - target|, seconds (the paper's absolute ETA error, Fig. 23).
     pub eta_error_s: f64,
@@ -223,7 +248,8 @@ impl Schedule {
     }
 }
 
-/// The ETA of the swarm (paper Eq. 19): `max_i D_i / v_max,i`, seconds; `None` without legs.
+/// The ETA of the swarm (paper Eq. 19): `max_i T_min,i = max_i (launch_i + D_i / v_max,i)`,
+/// seconds (the paper launches every UAV at 0); `None` without legs.
 ///
 /// ```
 /// use sead_rendezvous::{eta_s, paper};
@@ -258,12 +284,21 @@ pub fn target_times_s(
             value_s: r,
         });
     }
+    let reference_s = reference_s.or(mode.requested_s());
+    if let Some(r) = reference_s
+        && !r.is_finite()
+    {
+        return Err(RendezvousError::NonFiniteTime {
+            what: "time on target",
+            value_s: r,
+        });
+    }
     match mode {
         ArrivalMode::Simultaneous => {
             let reference = reference_s.unwrap_or(eta);
             Ok((reference, vec![reference; legs.len()]))
         }
-        ArrivalMode::Offsets { .. } => {
+        ArrivalMode::Offsets { .. } | ArrivalMode::TimeOnTarget { .. } => {
             let offsets_s = mode.offsets_s(legs)?;
             let reference = match reference_s {
                 Some(r) => r,
@@ -276,6 +311,35 @@ pub fn target_times_s(
             Ok((reference, offsets_s.iter().map(|o| reference + o).collect()))
         }
     }
+}
+
+/// Every leg that cannot arrive at its target time: [`RendezvousError::TooEarly`] naming
+/// them all and the earliest common time that works, `max_i (T_min,i - offset_i)`.
+fn check_time_on_target(
+    legs: &[Leg],
+    targets: &[f64],
+    reference_s: f64,
+    requested_s: f64,
+) -> Result<(), RendezvousError> {
+    let late: Vec<(String, f64, f64)> = legs
+        .iter()
+        .zip(targets)
+        .filter(|(l, t)| **t < l.min_time_s() * (1.0 - TIME_REL_TOL))
+        .map(|(l, &t)| (l.uav_id().to_owned(), t, l.min_time_s()))
+        .collect();
+    if late.is_empty() {
+        return Ok(());
+    }
+    let earliest_s = legs
+        .iter()
+        .zip(targets)
+        .map(|(l, t)| l.min_time_s() - (t - reference_s))
+        .fold(f64::NEG_INFINITY, f64::max);
+    Err(RendezvousError::TooEarly {
+        requested_s,
+        earliest_s,
+        late,
+    })
 }
 
 fn name_uav(err: RendezvousError, uav: &str) -> RendezvousError {
@@ -319,14 +383,17 @@ fn entry(
     // Eq. (20) / (24): the speed that makes the arrival exact, kept inside the range
     // (it lies inside up to rounding by construction).
     let airframe = leg.airframe();
-    let speed_mps = (len / target_s).clamp(airframe.min_speed_mps(), airframe.max_speed_mps());
-    let arrival_s = len / speed_mps;
+    let launch_s = leg.launch_s();
+    let speed_mps =
+        (len / (target_s - launch_s)).clamp(airframe.min_speed_mps(), airframe.max_speed_mps());
+    let arrival_s = launch_s + len / speed_mps;
     UavSchedule {
         uav_id: leg.uav_id().to_owned(),
         maneuver: maneuver_of(speed_mps),
         path: lengthened.path,
         original_length_m: leg.length_m(),
         speed_mps,
+        launch_s,
         target_arrival_s: target_s,
         arrival_s,
         eta_error_s: (arrival_s - target_s).abs(),
@@ -341,9 +408,10 @@ fn entry(
 /// - `arrival_s > T_max`: path control with `dD = arrival_s * v_min - D` (Sec. 5.2.1) and
 ///   `sigma = 4 pi r_max / 5`. If `dD >= sigma`: `k_c = ceil(dD / (2 pi r_max))` loops at
 ///   radius r_max (Table 8's reading of Eqs. 21-22; see the crate docs) and speed
-///   `(D + 2 pi k_c r_max) / arrival_s` (Eq. 24). Should that speed exceed v_max, no loop
-///   radius works (flyability `r (omega T - 2 pi k) >= D` only gets harder below r_max), so
-///   a detour is used. If `dD < sigma`: one detour of dD (Eq. 23) flown at v_min (speed
+///   `(D + 2 pi k_c r_max) / arrival_s` (Eq. 24). Should that speed exceed v_max, no radius
+///   works for `k_c` loops (flyability `r (omega T - 2 pi k) >= D` only gets harder below
+///   r_max), so `k_c - 1 >= 1` loops of radius `dD / (2 pi (k_c - 1)) >= r_max` are flown at
+///   v_min (exact: they add dD); a detour when `k_c = 1` or no loop point clears the threats. If `dD < sigma`: one detour of dD (Eq. 23) flown at v_min (speed
 ///   re-solved from the exact added length); when no detour is found, one loop at r_max if
 ///   its speed fits.
 ///
@@ -392,7 +460,9 @@ pub fn arrive_at<R: Rng + ?Sized>(
         ));
     }
     let uav = leg.uav_id();
-    let extra_m = arrival_s * leg.airframe().min_speed_mps() - d;
+    // The flight lasts from the launch to the arrival.
+    let flight_s = arrival_s - leg.launch_s();
+    let extra_m = flight_s * leg.airframe().min_speed_mps() - d;
     let r_max = leg.airframe().r_max_m();
     let detour = |rng: &mut R| -> Result<UavSchedule, RendezvousError> {
         let l = insert_detour(leg.path(), extra_m, r_max, field, &params.detour, rng)
@@ -405,47 +475,48 @@ pub fn arrive_at<R: Rng + ?Sized>(
             l,
         ))
     };
-    let circling = |loops: u32, rng: &mut R| -> Result<UavSchedule, RendezvousError> {
-        let l = insert_loops(leg.path(), loops, r_max, field, params.loop_tries, rng)
-            .map_err(|e| name_uav(e, uav))?;
-        let PathChange::Loops {
-            loops,
-            at_m,
-            radius_m,
-            counter_clockwise,
-        } = l.change
-        else {
-            return Err(RendezvousError::NoManeuver {
-                uav_id: uav.to_owned(),
-                extra_m,
-                reason: "loop search returned no loop".to_owned(),
-            });
-        };
-        Ok(entry(
-            leg,
-            arrival_s,
-            |speed_mps| Maneuver::Circling {
+    let circling =
+        |loops: u32, radius_m: f64, rng: &mut R| -> Result<UavSchedule, RendezvousError> {
+            let l = insert_loops(leg.path(), loops, radius_m, field, params.loop_tries, rng)
+                .map_err(|e| name_uav(e, uav))?;
+            let PathChange::Loops {
                 loops,
                 at_m,
                 radius_m,
                 counter_clockwise,
-                speed_mps,
-            },
-            l,
-        ))
-    };
+            } = l.change
+            else {
+                return Err(RendezvousError::NoManeuver {
+                    uav_id: uav.to_owned(),
+                    extra_m,
+                    reason: "loop search returned no loop".to_owned(),
+                });
+            };
+            Ok(entry(
+                leg,
+                arrival_s,
+                |speed_mps| Maneuver::Circling {
+                    loops,
+                    at_m,
+                    radius_m,
+                    counter_clockwise,
+                    speed_mps,
+                },
+                l,
+            ))
+        };
     // k loops at r_max are flyable iff the speed of Eq. (24) stays within v_max (then
     // v <= omega r_max); a smaller radius never helps: r (omega T - 2 pi k) >= D is the
     // flyability condition and it is increasing in r.
     let loops_fit = |loops: u32| {
-        (d + TAU * r_max * f64::from(loops)) / arrival_s
+        (d + TAU * r_max * f64::from(loops)) / flight_s
             <= leg.airframe().max_speed_mps() * (1.0 + TIME_REL_TOL)
     };
     if extra_m < leg.maneuver_threshold_m() {
         // Eq. (23): one detour; one loop as a fallback when no detour exists (a path short
         // compared with r_max leaves no room for a detour of that length).
         return match detour(rng) {
-            Err(RendezvousError::NoDetour { .. }) if loops_fit(1) => circling(1, rng),
+            Err(RendezvousError::NoDetour { .. }) if loops_fit(1) => circling(1, r_max, rng),
             other => other,
         };
     }
@@ -453,10 +524,28 @@ pub fn arrive_at<R: Rng + ?Sized>(
     let k = (extra_m / (TAU * r_max)).ceil().max(1.0);
     let loops = u32::try_from(k as u64).unwrap_or(u32::MAX);
     if loops_fit(loops) {
-        circling(loops, rng)
-    } else {
-        detour(rng)
+        return circling(loops, r_max, rng);
     }
+    // k loops at r_max are too long to fly at v_max: one loop fewer, at the larger radius
+    // that adds exactly dD, flown at v_min (a gentler turn than r_max is always flyable).
+    match wider_loops(extra_m, r_max, loops) {
+        Some((fewer, radius_m)) => match circling(fewer, radius_m, rng) {
+            Err(RendezvousError::NoLoopPoint { .. }) => detour(rng),
+            other => other,
+        },
+        None => detour(rng),
+    }
+}
+
+/// `k - 1` loops (when `k >= 2`) of the radius `dD / (2 pi (k - 1))`, which adds exactly
+/// `extra_m` = dD: with `k = ceil(dD / (2 pi r_max))` that radius is at least r_max (above it
+/// unless dD is a multiple of `2 pi r_max`), so the loops are flyable at v_min, the speed
+/// they give. `None` when `dD <= 2 pi r_max` (one loop of radius >= r_max is already too
+/// long at v_min) or the radius is not finite.
+pub(crate) fn wider_loops(extra_m: f64, r_max_m: f64, loops_at_r_max: u32) -> Option<(u32, f64)> {
+    let fewer = loops_at_r_max.checked_sub(1).filter(|&k| k >= 1)?;
+    let radius_m = extra_m / (TAU * f64::from(fewer));
+    (radius_m.is_finite() && radius_m >= r_max_m).then_some((fewer, radius_m))
 }
 
 fn detour_maneuver(change: &PathChange, speed_mps: f64) -> Maneuver {
@@ -521,6 +610,9 @@ pub fn coordinate_with<R: Rng + ?Sized>(
 ) -> Result<Schedule, RendezvousError> {
     params.check()?;
     let (reference_s, targets) = target_times_s(legs, mode, params.reference_s)?;
+    if let Some(requested_s) = mode.requested_s() {
+        check_time_on_target(legs, &targets, reference_s, requested_s)?;
+    }
     let streams: Vec<SwarmRng> = legs.iter().map(|_| fork_rng(rng)).collect();
     let uavs = legs
         .iter()
@@ -529,4 +621,22 @@ pub fn coordinate_with<R: Rng + ?Sized>(
         .map(|((leg, &t), mut uav_rng)| arrive_at(leg, t, field, params, &mut uav_rng))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Schedule { reference_s, uavs })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wider_loops_add_exactly_the_extra_at_a_radius_of_at_least_r_max() {
+        // dD = 2.5 loops at r_max = 100 m: ceil gives 3, so 2 loops of 125 m.
+        let extra = 2.5 * TAU * 100.0;
+        let (k, r) = wider_loops(extra, 100.0, 3).unwrap();
+        assert_eq!(k, 2);
+        assert!((r - 125.0).abs() < 1e-12);
+        assert!((TAU * r * f64::from(k) - extra).abs() < 1e-9);
+        // Less than one loop at r_max: no loop of radius >= r_max can add so little.
+        assert_eq!(wider_loops(0.5 * TAU * 100.0, 100.0, 1), None);
+        assert_eq!(wider_loops(extra, 100.0, 0), None);
+    }
 }

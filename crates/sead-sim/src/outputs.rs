@@ -212,8 +212,43 @@ pub fn summary_markdown(report: &Report) -> String {
             seconds_text(u.eta_error_s),
         );
     }
+    timing_markdown(&mut out, report);
     checks_markdown(&mut out, report);
     out
+}
+
+/// Launch and arrival times against the common reference time, when some UAV launches
+/// late or arrives at an offset (nothing for the paper's simultaneous arrival at launch 0).
+fn timing_markdown(out: &mut String, report: &Report) {
+    let plain = report
+        .uavs
+        .iter()
+        .all(|u| u.launch_s == 0.0 && u.arrival_after_reference_s == 0.0);
+    if plain {
+        return;
+    }
+    let _ = writeln!(out, "\n## Timing\n");
+    let _ = writeln!(
+        out,
+        "Common reference time: {:.3} s. Times are seconds after the mission's time 0.\n",
+        report.outcome.reference_time_s
+    );
+    let _ = writeln!(
+        out,
+        "| UAV | launch s | own arrival s | after reference s | flight time s |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|");
+    for u in &report.uavs {
+        let _ = writeln!(
+            out,
+            "| {} | {:.3} | {:.3} | {:+.3} | {:.3} |",
+            u.uav_id,
+            u.launch_s,
+            u.arrival_s,
+            u.arrival_after_reference_s,
+            u.arrival_s - u.launch_s
+        );
+    }
 }
 
 fn checks_markdown(out: &mut String, report: &Report) {

@@ -24,6 +24,7 @@ use std::time::Instant;
 use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
+use crate::feasibility::check_feasibility;
 use crate::map::map_svg;
 use crate::outputs::{OutputFile, charts, data_files};
 use crate::pipeline::{
@@ -114,6 +115,14 @@ pub enum RunError {
     /// No feasible mission was found.
     #[error("planning failed")]
     Pipeline(#[source] PipelineError),
+    /// The feasibility checks before planning failed ([`check_feasibility`]): no swarm ran.
+    #[error("the mission is infeasible:\n{}", errors.join("\n"))]
+    Infeasible {
+        /// Every error found, in words (`error: U1: ...`).
+        errors: Vec<String>,
+        /// Every warning found, in words.
+        warnings: Vec<String>,
+    },
 }
 
 /// A planned mission and its report.
@@ -127,6 +136,8 @@ pub struct PlanRun {
     pub timings: Timings,
     /// Every UAV's simulated samples, scenario order (`trajectory.csv`).
     pub flights: Vec<Vec<FlightSample>>,
+    /// The warnings of the feasibility checks before planning, in words.
+    pub warnings: Vec<String>,
 }
 
 impl PlanRun {
@@ -182,6 +193,15 @@ pub fn plan_run_observed(
     let applied = options.overrides.apply(&mut planned.planner);
     let valid = planned.validate().map_err(RunError::Invalid)?;
     let started = Instant::now();
+    let feasibility = check_feasibility(&valid);
+    let text = |f: &crate::feasibility::Finding| f.text(&valid);
+    let warnings: Vec<String> = feasibility.warnings().map(text).collect();
+    if !feasibility.is_feasible() {
+        return Err(RunError::Infeasible {
+            errors: feasibility.errors().map(text).collect(),
+            warnings,
+        });
+    }
     let plan =
         plan_mission_observed(&valid, &options.pipeline, observer).map_err(RunError::Pipeline)?;
     let total_s = started.elapsed().as_secs_f64();
@@ -211,6 +231,7 @@ pub fn plan_run_observed(
         report,
         timings,
         flights,
+        warnings,
     })
 }
 

@@ -173,6 +173,23 @@ impl fmt::Display for Summary<'_> {
                     .collect();
                 writeln!(f, "arrival: offsets {}", offsets.join(", "))
             }
+            ArrivalMode::TimeOnTarget { at_s, .. } => {
+                let offsets: Vec<String> = s
+                    .uavs()
+                    .iter()
+                    .filter(|u| u.arrival_offset_s != 0.0)
+                    .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
+                    .collect();
+                if offsets.is_empty() {
+                    writeln!(f, "arrival: time on target {at_s} s")
+                } else {
+                    writeln!(
+                        f,
+                        "arrival: time on target {at_s} s, offsets {}",
+                        offsets.join(", ")
+                    )
+                }
+            }
         }
     }
 }

@@ -30,6 +30,18 @@ pub fn sample_flight(
     arrival_s: f64,
     step_s: f64,
 ) -> Vec<FlightSample> {
+    sample_launched_flight(prims, speed_mps, 0.0, arrival_s, step_s)
+}
+
+/// [`sample_flight`] for a UAV launched at `launch_s`: samples from time 0, at the start
+/// (speed 0) until the launch, then along `prims` at `speed_mps` up to `arrival_s`.
+pub fn sample_launched_flight(
+    prims: &[Primitive],
+    speed_mps: f64,
+    launch_s: f64,
+    arrival_s: f64,
+    step_s: f64,
+) -> Vec<FlightSample> {
     if !(step_s > 0.0 && step_s.is_finite() && arrival_s.is_finite()) || prims.is_empty() {
         return Vec::new();
     }
@@ -44,7 +56,8 @@ pub fn sample_flight(
     (0..=steps)
         .map(|k| {
             let t_s = (k as f64 * step_s).min(arrival_s);
-            let s_m = t_s * speed_mps;
+            let flown_s = t_s - launch_s;
+            let s_m = flown_s.max(0.0) * speed_mps;
             // Arc lengths only grow: walk the pieces forward (amortised O(1)).
             while cursor + 1 < prims.len() && starts_m[cursor + 1] <= s_m {
                 cursor += 1;
@@ -54,7 +67,7 @@ pub fn sample_flight(
                 t_s,
                 position: pose.position,
                 heading_rad: pose.heading_rad,
-                speed_mps,
+                speed_mps: if flown_s < 0.0 { 0.0 } else { speed_mps },
             }
         })
         .collect()

@@ -7,3 +7,5 @@ mod errors;
 mod props;
 mod sec54;
 mod table8;
+mod timing;
+mod wider_loops;

@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use miette::{LabeledSpan, NamedSource, Report};
 use sead_sim::bounds::dubins_bounds;
+use sead_sim::feasibility::{Severity, check_feasibility};
 use sead_sim::report::{self, Report as MissionReport};
 use sead_sim::run::pictures;
 use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario, ValidScenario};
@@ -83,9 +84,39 @@ pub fn run(command: Command, quiet: bool) -> ExitCode {
 fn check(file: &Path, quiet: bool) -> Result<(), Failure> {
     let source = read_source(Some(file))?;
     let valid = source.parse().and_then(|s| source.validate(&s))?;
+    let started = std::time::Instant::now();
+    let feasibility = check_feasibility(&valid);
+    let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
+    for finding in &feasibility.findings {
+        if !quiet || finding.severity == Severity::Error {
+            eprintln!("{}", finding.text(&valid));
+        }
+    }
+    if !feasibility.is_feasible() {
+        eprintln!(
+            "error: {} is valid but infeasible: {} error{} found in {elapsed_ms:.2} ms",
+            valid.origin_name(),
+            feasibility.errors().count(),
+            if feasibility.errors().count() == 1 {
+                ""
+            } else {
+                "s"
+            }
+        );
+        return Err(Failure::Infeasible);
+    }
     if !quiet {
         print!("{}", Summary(&valid));
-        println!("ok: {} is valid", valid.origin_name());
+        println!(
+            "ok: {} is valid; feasibility checked (reachability, turn clearance, timing): {} warning{}",
+            valid.origin_name(),
+            feasibility.warnings().count(),
+            if feasibility.warnings().count() == 1 {
+                ""
+            } else {
+                "s"
+            }
+        );
     }
     Ok(())
 }

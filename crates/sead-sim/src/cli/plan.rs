@@ -106,6 +106,18 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
     let run = match run {
         Ok(run) => run,
         Err(RunError::Invalid(errors)) => return Err(source.invalid(&errors)),
+        Err(RunError::Infeasible { errors, warnings }) => {
+            for line in warnings.iter().chain(&errors) {
+                eprintln!("{line}");
+            }
+            eprintln!(
+                "error: {}: the mission is infeasible ({} error{}); nothing was planned",
+                source.name,
+                errors.len(),
+                if errors.len() == 1 { "" } else { "s" }
+            );
+            return Err(Failure::Infeasible);
+        }
         Err(RunError::Pipeline(e)) => {
             error(&failure_text(&e));
             return Err(Failure::Infeasible);
@@ -115,6 +127,9 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
             return Err(Failure::Infeasible);
         }
     };
+    for warning in &run.warnings {
+        eprintln!("{warning}");
+    }
     let verified = run.report.outcome.verified;
     if args.format == Format::Json {
         print!("{}", run.report.to_json());

@@ -272,7 +272,10 @@ fn coordinate_arrival(
         .uavs()
         .iter()
         .zip(paths)
-        .map(|(uav, p)| Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe))
+        .map(|(uav, p)| {
+            Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe)
+                .and_then(|leg| leg.with_launch_s(uav.launch_s))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     // Maneuvers are checked against the field of the UAV with the largest safety radius: one
     // field serves the whole team, and a larger margin is only more conservative.
@@ -329,6 +332,7 @@ impl fmt::Display for MissionPlan {
                 if c.passed() { "yes" } else { "NO" },
             )?;
         }
+        timing_table(f, &self.schedule)?;
         writeln!(f)?;
         let sim = &self.simulation;
         let inside: usize = sim.flights.iter().map(|fl| fl.samples_in_threat).sum();
@@ -356,6 +360,37 @@ impl fmt::Display for MissionPlan {
             }
         )
     }
+}
+
+/// Launch and own arrival times against the reference, when some UAV launches late or
+/// arrives at an offset (nothing otherwise, so the paper's table stays as it is).
+fn timing_table(f: &mut fmt::Formatter<'_>, schedule: &Schedule) -> fmt::Result {
+    let reference_s = schedule.reference_s;
+    if schedule
+        .uavs
+        .iter()
+        .all(|u| u.launch_s == 0.0 && u.target_arrival_s == reference_s)
+    {
+        return Ok(());
+    }
+    writeln!(f)?;
+    writeln!(
+        f,
+        "| UAV | launch s | own arrival s | after reference s | flight time s |"
+    )?;
+    writeln!(f, "|---|---|---|---|---|")?;
+    for u in &schedule.uavs {
+        writeln!(
+            f,
+            "| {} | {:.3} | {:.3} | {:+.3} | {:.3} |",
+            u.uav_id,
+            u.launch_s,
+            u.arrival_s,
+            u.target_arrival_s - reference_s,
+            u.arrival_s - u.launch_s
+        )?;
+    }
+    Ok(())
 }
 
 fn maneuver_text(m: &sead_rendezvous::Maneuver) -> String {

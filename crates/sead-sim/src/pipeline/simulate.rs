@@ -63,7 +63,9 @@ pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f6
             (0..=steps)
                 .map(|k| {
                     let t = (k as f64 * step_s).min(s.arrival_s);
-                    position_at(prims, &starts_m, &mut cursor, t * s.speed_mps)
+                    // Waiting at the start until the launch.
+                    let flown_s = (t - s.launch_s).max(0.0);
+                    position_at(prims, &starts_m, &mut cursor, flown_s * s.speed_mps)
                 })
                 .collect()
         })

@@ -51,7 +51,13 @@ pub(super) fn verify_all(scenario: &ValidScenario, schedule: &Schedule) -> Vec<U
         .zip(&schedule.uavs)
         .map(|(uav, s)| {
             let field = uav.threat_field();
-            verify(uav, field, s.primitives(), s.speed_mps, s.target_arrival_s)
+            verify(
+                uav,
+                field,
+                s.primitives(),
+                s.speed_mps,
+                s.target_arrival_s - s.launch_s,
+            )
         })
         .collect()
 }

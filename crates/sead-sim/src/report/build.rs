@@ -12,7 +12,7 @@ use super::{
 };
 use crate::pipeline::{MissionPlan, PipelineOptions, UavCheck, UavFlight, UavPath};
 use crate::scenario::{Scenario, ValidScenario, ValidUav};
-use crate::trajectory::{FlightSample, sample_flight};
+use crate::trajectory::{FlightSample, sample_launched_flight};
 
 /// What a report is built from.
 #[derive(Clone, Copy, Debug)]
@@ -58,7 +58,9 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .schedule
         .uavs
         .iter()
-        .map(|s| sample_flight(s.primitives(), s.speed_mps, s.arrival_s, step_s))
+        .map(|s| {
+            sample_launched_flight(s.primitives(), s.speed_mps, s.launch_s, s.arrival_s, step_s)
+        })
         .collect();
     let uavs: Vec<UavReport> = input
         .scenario
@@ -76,7 +78,7 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
                 sched,
                 (check, flight),
                 samples,
-                uav.threat_field(),
+                (uav.threat_field(), plan.schedule.reference_s),
             )
         })
         .collect();
@@ -151,7 +153,7 @@ fn uav_report(
     sched: &UavSchedule,
     (check, flight): (&UavCheck, &UavFlight),
     samples: &[FlightSample],
-    field: &ThreatField,
+    (field, reference_s): (&ThreatField, f64),
 ) -> UavReport {
     let dpl_before_m = path.chain.length_m();
     let original = path.chain.primitives();
@@ -173,16 +175,18 @@ fn uav_report(
         dpl_before_m,
         dpl_after_m: sched.path.length_m(),
         time_window: TimeWindowReport {
-            t_min_s: uav.airframe.min_time_s(dpl_before_m),
-            t_max_s: uav.airframe.max_time_s(dpl_before_m),
+            t_min_s: uav.launch_s + uav.airframe.min_time_s(dpl_before_m),
+            t_max_s: uav.launch_s + uav.airframe.max_time_s(dpl_before_m),
         },
         maneuver: maneuver_report(&sched.maneuver, &original, sched.added_length_m()),
         speed_profile: vec![SpeedSection {
-            from_s: 0.0,
+            from_s: sched.launch_s,
             to_s: sched.arrival_s,
             speed_mps: sched.speed_mps,
         }],
-        path: path_pieces(sched.primitives(), sched.speed_mps),
+        path: path_pieces(sched.primitives(), sched.speed_mps, sched.launch_s),
+        launch_s: sched.launch_s,
+        arrival_after_reference_s: sched.target_arrival_s - reference_s,
         target_arrival_s: sched.target_arrival_s,
         arrival_s: sched.arrival_s,
         eta_error_s: sched.eta_error_s,
@@ -283,13 +287,13 @@ fn point_along(prims: &[Primitive], s_m: f64) -> Point2 {
     prims.last().map(Primitive::end_point).unwrap_or_default()
 }
 
-/// The flown primitives with their start times at `speed_mps`.
-fn path_pieces(prims: &[Primitive], speed_mps: f64) -> Vec<PathPiece> {
+/// The flown primitives with their start times at `speed_mps` after a launch at `launch_s`.
+fn path_pieces(prims: &[Primitive], speed_mps: f64, launch_s: f64) -> Vec<PathPiece> {
     let mut start_m = 0.0;
     prims
         .iter()
         .map(|p| {
-            let start_time_s = start_m / speed_mps;
+            let start_time_s = launch_s + start_m / speed_mps;
             let length_m = p.length_m();
             start_m += length_m;
             match *p {

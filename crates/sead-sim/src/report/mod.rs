@@ -195,15 +195,23 @@ pub struct UavReport {
     pub dpl_before_m: f64,
     /// Length of the path flown after the rendezvous maneuver, metres.
     pub dpl_after_m: f64,
-    /// Arrival window of the path before the maneuver: `[DPL / v_max, DPL / v_min]`.
+    /// Arrival window of the path before the maneuver: `launch + [DPL / v_max, DPL / v_min]`.
     pub time_window: TimeWindowReport,
     /// What the UAV does to arrive on time.
     pub maneuver: ManeuverReport,
-    /// Speed along the flight: consecutive sections covering `[0, arrival_s]`.
+    /// Speed along the flight: consecutive sections covering `[launch_s, arrival_s]`.
     pub speed_profile: Vec<SpeedSection>,
     /// The flown path: segments and arcs in flight order, each with its start time.
     pub path: Vec<PathPiece>,
-    /// When it must arrive, seconds.
+    /// Launch time, seconds after the mission's time 0 (the scenario's `start.time_s`): it
+    /// waits at its start until then.
+    #[serde(default)]
+    pub launch_s: f64,
+    /// Its own arrival time after the common reference time (`outcome.reference_time_s`),
+    /// seconds: its arrival offset (0 for simultaneous arrival).
+    #[serde(default)]
+    pub arrival_after_reference_s: f64,
+    /// When it must arrive, seconds after time 0 (the reference time plus its offset).
     pub target_arrival_s: f64,
     /// When it arrives, seconds.
     pub arrival_s: f64,

@@ -149,6 +149,10 @@ pub struct StartSpec {
     /// Start heading, radians counter-clockwise from +x.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading_rad: Option<f64>,
+    /// Launch time, seconds after the mission's time 0 (>= 0; default 0): the UAV waits at
+    /// its start until then, and its arrival time counts from time 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_s: Option<f64>,
 }
 
 /// A target and its rendezvous points (paper Sec. 2.2, Table 7).

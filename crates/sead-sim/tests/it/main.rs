@@ -5,6 +5,8 @@
 
 mod bounds;
 mod charts;
+#[cfg(feature = "cli")]
+mod feasibility;
 // The `sead` binary is built only with the `cli` feature (on by default).
 #[cfg(feature = "cli")]
 mod cli;

@@ -39,6 +39,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
             target_id: s.targets.get(assignment.target_index)?.target_id.clone(),
             airframe: d.airframe?,
             safety_radius_m,
+            launch_s: d.launch_s?,
             arrival_offset_s: checked.arrival_offsets_s.get(i).copied().unwrap_or(0.0),
             threat_field: inflated_field(&threats, safety_radius_m)?,
         });

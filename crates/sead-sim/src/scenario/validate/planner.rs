@@ -33,7 +33,12 @@ pub(super) fn check_planner(s: &Scenario, cx: &mut Checker<'_>) {
 /// seconds, in UAV order (0 where none is given).
 pub(super) fn check_arrival(s: &Scenario, cx: &mut Checker<'_>, ids: &UavIds<'_>) -> Vec<f64> {
     let mut offsets = vec![0.0; s.uavs.len()];
-    if let ArrivalMode::Offsets { offsets_s } = &s.arrival {
+    if let ArrivalMode::TimeOnTarget { at_s, .. } = &s.arrival {
+        cx.non_negative("arrival.at_s".into(), *at_s, "s");
+    }
+    if let ArrivalMode::Offsets { offsets_s } | ArrivalMode::TimeOnTarget { offsets_s, .. } =
+        &s.arrival
+    {
         for (uav_id, &value) in offsets_s {
             let path = format!("arrival.offsets_s.{uav_id}");
             let v = cx.non_negative(path.clone(), value, "s");

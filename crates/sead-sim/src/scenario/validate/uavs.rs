@@ -77,6 +77,8 @@ pub(super) struct UavDraft {
     pub(super) airframe: Option<Airframe>,
     /// Safety radius, metres (0 when the file gives none).
     pub(super) safety_radius_m: Option<f64>,
+    /// Launch time, seconds (0 when the file gives none).
+    pub(super) launch_s: Option<f64>,
     /// Its rendezvous point, set by the target step.
     pub(super) assignment: Option<Assignment>,
 }
@@ -127,6 +129,10 @@ pub(super) fn check_uavs(
             Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
             None => Some(0.0),
         };
+        let launch_s = match u.start.time_s {
+            Some(t) => cx.non_negative(format!("{path}.start.time_s"), t, "s"),
+            None => Some(0.0),
+        };
         // Both parts checked as Airframe::new checks them, so it cannot fail here.
         let airframe = speed
             .zip(turn_rate_radps)
@@ -135,6 +141,7 @@ pub(super) fn check_uavs(
             start: position.zip(heading).map(|(p, h)| Pose2::at(p, h)),
             airframe,
             safety_radius_m,
+            launch_s,
             assignment: None,
         });
     }

@@ -53,6 +53,9 @@ pub struct ValidUav {
     pub airframe: Airframe,
     /// Clearance kept from every threat, metres (0 when the file gives none).
     pub safety_radius_m: f64,
+    /// Launch time, seconds after the mission's time 0 (the file's `start.time_s`, 0 when
+    /// not given): the UAV leaves its start then.
+    pub launch_s: f64,
     /// Arrival offset after the common arrival time, seconds (0 for simultaneous arrival).
     pub arrival_offset_s: f64,
     /// The scenario's threats inflated by `safety_radius_m` (the threats themselves when
@@ -71,6 +74,7 @@ impl PartialEq for ValidUav {
             && self.target_id == other.target_id
             && self.airframe == other.airframe
             && self.safety_radius_m == other.safety_radius_m
+            && self.launch_s == other.launch_s
             && self.arrival_offset_s == other.arrival_offset_s
             && self.threat_field.threats() == other.threat_field.threats()
     }
