@@ -118,6 +118,9 @@ impl fmt::Display for Summary<'_> {
                 goal,
                 u.target_id
             )?;
+            if u.launch_s != 0.0 {
+                writeln!(f, "         launched at {} s", u.launch_s)?;
+            }
         }
         writeln!(f, "{}:", count(s.targets().len(), "target", "targets"))?;
         for t in s.targets() {

@@ -330,3 +330,131 @@ mod boxed_in {
         }
     }
 }
+
+mod timing_fields {
+    use sead_sim::feasibility::{FindingKind, Severity, check_feasibility};
+    use sead_sim::scenario::parse_str;
+
+    fn scenario(speeds: &str, time_s: &str, arrival: &str) -> String {
+        format!(
+            r#"(
+    name: "t",
+    area: (min_m: (0.0, 0.0), max_m: (10000.0, 10000.0)),
+    uavs: [
+        (uav_id: "U1", start: (position_m: (1000.0, 5000.0), heading_deg: 0.0{time_s}),
+         speed_range_mps: {speeds}, turn_rate_radps: 0.1),
+    ],
+    targets: [
+        (target_id: "T1", position_m: (8500.0, 5000.0), attack_radius_m: 1000.0, rendezvous: [
+            (uav_id: "U1", position_m: (8000.0, 5000.0), attack_heading_deg: 0.0),
+        ]),
+    ],
+    arrival: {arrival},
+)"#
+        )
+    }
+
+    #[test]
+    fn negative_launch_and_target_times_are_validation_problems() {
+        let text = scenario("(50.0, 70.0)", ", time_s: -1.0", "TimeOnTarget(at_s: -5.0)");
+        let errors = parse_str(&text, "t.ron").unwrap().validate().unwrap_err();
+        let paths: Vec<&str> = errors
+            .problems
+            .iter()
+            .map(|p| p.field_path.as_str())
+            .collect();
+        assert_eq!(paths, ["uavs[0].start.time_s", "arrival.at_s"]);
+    }
+
+    #[test]
+    fn a_launch_time_delays_the_earliest_arrival() {
+        // 7000 m at 70 m/s after a 50 s launch: earliest 150 s.
+        let text = scenario(
+            "(50.0, 70.0)",
+            ", time_s: 50.0",
+            "TimeOnTarget(at_s: 149.0)",
+        );
+        let s = parse_str(&text, "t.ron").unwrap().validate().unwrap();
+        assert_eq!(s.uavs()[0].launch_s, 50.0);
+        let f = check_feasibility(&s);
+        let Some(FindingKind::TooEarly { earliest_s, .. }) = f.errors().map(|e| &e.kind).next()
+        else {
+            panic!("{:?}", f.findings);
+        };
+        assert!((earliest_s - 150.0).abs() < 1e-9);
+        let ok = scenario(
+            "(50.0, 70.0)",
+            ", time_s: 50.0",
+            "TimeOnTarget(at_s: 150.0)",
+        );
+        let s = parse_str(&ok, "t.ron").unwrap().validate().unwrap();
+        assert!(check_feasibility(&s).is_feasible());
+    }
+
+    #[test]
+    fn a_fixed_speed_uav_with_less_than_a_loop_to_lose_is_warned_about() {
+        // 60 m/s fixed, r_max 600 m, one loop 3770 m; at 150 s it must lose 2000 m.
+        let text = scenario("(60.0, 60.0)", "", "TimeOnTarget(at_s: 150.0)");
+        let s = parse_str(&text, "t.ron").unwrap().validate().unwrap();
+        let f = check_feasibility(&s);
+        assert!(f.is_feasible());
+        let warning = f.warnings().next().unwrap();
+        assert_eq!(warning.severity, Severity::Warning);
+        let FindingKind::FixedSpeedWait {
+            extra_m, loop_m, ..
+        } = &warning.kind
+        else {
+            panic!("{:?}", f.findings);
+        };
+        assert!((extra_m - 2000.0).abs() < 1e-6, "{extra_m}");
+        assert!((loop_m - 1200.0 * core::f64::consts::PI).abs() < 1e-9);
+        // Two loops and more to lose: no warning (loops of a radius >= r_max fit exactly).
+        let text = scenario("(60.0, 60.0)", "", "TimeOnTarget(at_s: 300.0)");
+        let s = parse_str(&text, "t.ron").unwrap().validate().unwrap();
+        assert_eq!(check_feasibility(&s).warnings().count(), 0);
+    }
+}
+
+#[test]
+fn a_time_on_target_the_planned_paths_miss_fails_after_planning_with_every_late_uav() {
+    // Straight distance 7000 m (100 s at 70 m/s) passes the check at 110 s, but U1 starts
+    // heading away from its goal: its flyable path is over 1 km longer.
+    let text = r#"(
+    name: "late-after-planning",
+    area: (min_m: (0.0, 0.0), max_m: (12000.0, 12000.0)),
+    uavs: [
+        (uav_id: "U1", start: (position_m: (3000.0, 6000.0), heading_deg: 180.0),
+         speed_range_mps: (50.0, 70.0), turn_rate_radps: 0.1),
+    ],
+    targets: [
+        (target_id: "T1", position_m: (10500.0, 6000.0), attack_radius_m: 1000.0, rendezvous: [
+            (uav_id: "U1", position_m: (10000.0, 6000.0), attack_heading_deg: 0.0),
+        ]),
+    ],
+    planner: (population: 20, iterations: 10),
+    arrival: TimeOnTarget(at_s: 110.0),
+)"#;
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("sead-it/late-after-planning");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("late.ron");
+    std::fs::write(&file, text).unwrap();
+    let out = sead(&["check", file.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = sead(&[
+        "plan",
+        file.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("the time on target 110.000 s is too early for U1"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("the earliest that works is"), "{stderr}");
+}
