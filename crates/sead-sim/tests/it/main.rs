@@ -6,6 +6,8 @@
 mod bounds;
 mod charts;
 #[cfg(feature = "cli")]
+mod export;
+#[cfg(feature = "cli")]
 mod feasibility;
 // The `sead` binary is built only with the `cli` feature (on by default).
 #[cfg(feature = "cli")]
