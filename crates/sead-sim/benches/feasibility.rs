@@ -2,9 +2,10 @@
 //!
 //! - `feasibility/walled_in`: `fixtures/feasibility/walled-in.ron` (2 UAVs, 5 threats, one
 //!   rendezvous point walled in): reachability of both UAVs, the wall's rays, the pose and
-//!   timing checks. Target: under 50 ms (issue 13); measured about 0.3 ms.
+//!   timing checks. Target: under 50 ms (issue 13); measured about 1 ms
+//!   (`cargo bench --profile dev`, a shared 2-core machine; `sead check` reports 0.4 ms).
 //! - `feasibility/paper_sead`: the paper's Sec. 6.2 scenario (8 UAVs, 20 threats, with
-//!   ellipses: certified runs over 32-gons), feasible.
+//!   ellipses: certified runs over 32-gons), feasible: about 8 ms measured the same way.
 
 #![allow(clippy::unwrap_used, missing_docs)]
 
