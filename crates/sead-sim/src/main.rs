@@ -13,7 +13,8 @@ Exit codes:
   0  done (for plan: planned and verified)
   1  the scenario is invalid
   2  a file could not be read or written, or the command line is wrong
-  3  no feasible plan (a planner found no path, or the rendezvous failed)
+  3  no feasible plan (the feasibility checks failed, a planner found no path, or the
+     rendezvous failed)
   4  planned, but a verification check failed";
 
 /// Multi-UAV spatiotemporal cooperative path planning for SEAD missions.
@@ -41,7 +42,8 @@ enum Format {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Validate a scenario file and print its summary, or every problem found.
+    /// Validate a scenario file and check its feasibility (reachability, turn clearance,
+    /// timing); print its summary, or every problem or feasibility error found.
     Check {
         /// The scenario file (RON, or JSON with a `.json` name).
         file: PathBuf,
