@@ -398,7 +398,7 @@ pub fn separate(
             Some((changed, split_m, first_mps, second_mps, profile)) => {
                 let u = &mut schedule.uavs[changed];
                 u.profile = profile;
-                u.arrival_s = u.profile.duration_s();
+                u.arrival_s = u.launch_s + u.profile.duration_s();
                 u.eta_error_s = (u.arrival_s - u.target_arrival_s).abs();
                 approaches = pair_approaches(schedule);
                 let after_m = approaches
@@ -450,7 +450,8 @@ fn candidates(
 ) -> Vec<Candidate> {
     let u = &schedule.uavs[k];
     let length_m = u.path.length_m();
-    let target_s = u.target_arrival_s;
+    // The flight time the new profile must keep: from the launch to the target arrival.
+    let target_s = u.target_arrival_s - u.launch_s;
     let v0 = length_m / target_s;
     let (vmin, vmax) = (airframe.min_speed_mps(), airframe.max_speed_mps());
     let min_radius_m = u.path.min_arc_radius_m();

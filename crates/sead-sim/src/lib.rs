@@ -40,6 +40,7 @@ pub mod chart;
 pub mod draw;
 pub mod error;
 pub mod export;
+pub mod feasibility;
 pub mod map;
 pub mod outputs;
 pub mod pipeline;

@@ -18,16 +18,18 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
+use crate::feasibility::check_feasibility;
 use crate::map::map_svg;
 use crate::outputs::{OutputFile, charts, data_files, geodetic_exports};
 use crate::pipeline::{
-    MissionPlan, PipelineError, PipelineOptions, Progress, plan_mission_observed,
+    MissionPlan, PipelineError, PipelineOptions, Progress, plan_mission_excluding,
 };
 use crate::report::{
     FORMAT_VERSION, Override, Report, ReportInput, Timings, UavTiming, report_from_plan,
@@ -114,6 +116,14 @@ pub enum RunError {
     /// No mission was found (a UAV's failure alone leaves a partial [`PlanRun`] instead).
     #[error("planning failed")]
     Pipeline(#[source] PipelineError),
+    /// The feasibility checks before planning failed ([`check_feasibility`]): no swarm ran.
+    #[error("the mission is infeasible:\n{}", errors.join("\n"))]
+    Infeasible {
+        /// Every error found, in words (`error: U1: ...`).
+        errors: Vec<String>,
+        /// Every warning found, in words.
+        warnings: Vec<String>,
+    },
 }
 
 /// A planned mission and its report.
@@ -127,6 +137,8 @@ pub struct PlanRun {
     pub timings: Timings,
     /// Every UAV's simulated samples, scenario order (`trajectory.csv`).
     pub flights: Vec<Vec<FlightSample>>,
+    /// The warnings of the feasibility checks before planning, in words.
+    pub warnings: Vec<String>,
 }
 
 impl PlanRun {
@@ -190,8 +202,34 @@ pub fn plan_run_observed(
     }
     let valid = planned.validate().map_err(RunError::Invalid)?;
     let started = Instant::now();
-    let plan =
-        plan_mission_observed(&valid, &options.pipeline, observer).map_err(RunError::Pipeline)?;
+    let feasibility = check_feasibility(&valid);
+    let text = |f: &crate::feasibility::Finding| f.text(&valid);
+    let warnings: Vec<String> = feasibility.warnings().map(text).collect();
+    // A finding about one UAV excludes that UAV (the others are planned and reported); a
+    // finding about the fleet, or UAVs none of which could be planned, stop here.
+    let mut excluded: BTreeMap<String, String> = BTreeMap::new();
+    let mut fleet_wide = false;
+    for finding in feasibility.errors() {
+        match finding.uav_id() {
+            Some(uav_id) => {
+                let entry = excluded.entry(uav_id.to_owned()).or_default();
+                if !entry.is_empty() {
+                    entry.push_str("; ");
+                }
+                let words = text(finding);
+                entry.push_str(words.strip_prefix("error: ").unwrap_or(&words));
+            }
+            None => fleet_wide = true,
+        }
+    }
+    if fleet_wide || excluded.len() == valid.uavs().len() {
+        return Err(RunError::Infeasible {
+            errors: feasibility.errors().map(text).collect(),
+            warnings,
+        });
+    }
+    let plan = plan_mission_excluding(&valid, &options.pipeline, &excluded, observer)
+        .map_err(RunError::Pipeline)?;
     let total_s = started.elapsed().as_secs_f64();
     let (report, flights) = report_from_plan(&ReportInput {
         source,
@@ -218,6 +256,7 @@ pub fn plan_run_observed(
         report,
         timings,
         flights,
+        warnings,
     })
 }
 

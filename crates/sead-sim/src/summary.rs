@@ -118,6 +118,9 @@ impl fmt::Display for Summary<'_> {
                 goal,
                 u.target_id
             )?;
+            if u.launch_s != 0.0 {
+                writeln!(f, "         launched at {} s", u.launch_s)?;
+            }
         }
         writeln!(f, "{}:", count(s.targets().len(), "target", "targets"))?;
         for t in s.targets() {
@@ -172,6 +175,23 @@ impl fmt::Display for Summary<'_> {
                     .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
                     .collect();
                 writeln!(f, "arrival: offsets {}", offsets.join(", "))
+            }
+            ArrivalMode::TimeOnTarget { at_s, .. } => {
+                let offsets: Vec<String> = s
+                    .uavs()
+                    .iter()
+                    .filter(|u| u.arrival_offset_s != 0.0)
+                    .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
+                    .collect();
+                if offsets.is_empty() {
+                    writeln!(f, "arrival: time on target {at_s} s")
+                } else {
+                    writeln!(
+                        f,
+                        "arrival: time on target {at_s} s, offsets {}",
+                        offsets.join(", ")
+                    )
+                }
             }
         }
     }

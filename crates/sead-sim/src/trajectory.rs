@@ -35,16 +35,19 @@ pub fn sample_flight(
     sample_profiled_flight(
         prims,
         &SpeedProfile::constant(length_m, speed_mps),
+        0.0,
         arrival_s,
         step_s,
     )
 }
 
-/// Samples a flight along `prims` with `profile` from take-off to `arrival_s` every
-/// `step_s` seconds, as [`sample_flight`] does at one speed.
+/// Samples a flight along `prims` with `profile`, launched at `launch_s`, every `step_s`
+/// seconds from time 0 to `arrival_s`, as [`sample_flight`] does at one speed: at the start
+/// (speed 0) until the launch, then along `prims` at the profile's speeds.
 pub fn sample_profiled_flight(
     prims: &[Primitive],
     profile: &SpeedProfile,
+    launch_s: f64,
     arrival_s: f64,
     step_s: f64,
 ) -> Vec<FlightSample> {
@@ -62,8 +65,13 @@ pub fn sample_profiled_flight(
     (0..=steps)
         .map(|k| {
             let t_s = (k as f64 * step_s).min(arrival_s);
-            let s_m = profile.distance_at_m(t_s);
-            let speed_mps = profile.speed_at_mps(s_m);
+            let flown_s = t_s - launch_s;
+            let s_m = profile.distance_at_m(flown_s.max(0.0));
+            let speed_mps = if flown_s < 0.0 {
+                0.0
+            } else {
+                profile.speed_at_mps(s_m)
+            };
             // Arc lengths only grow: walk the pieces forward (amortised O(1)).
             while cursor + 1 < prims.len() && starts_m[cursor + 1] <= s_m {
                 cursor += 1;

@@ -8,3 +8,5 @@ mod props;
 mod sec54;
 mod separation;
 mod table8;
+mod timing;
+mod wider_loops;

@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use sead_rendezvous::{CLOSEST_APPROACH_TOLERANCE_M, Maneuver};
+use sead_rendezvous::{CLOSEST_APPROACH_TOLERANCE_M, Maneuver, Schedule};
 
 use super::MissionPlan;
 use crate::summary::seconds_text;
@@ -54,6 +54,7 @@ impl fmt::Display for MissionPlan {
                 failure.stage.name()
             )?;
         }
+        timing_table(f, &self.schedule)?;
         writeln!(f)?;
         self.fmt_simulation(f)?;
         self.fmt_separation(f)?;
@@ -173,6 +174,37 @@ pub(crate) fn error_chain(e: &(dyn std::error::Error + 'static)) -> String {
         source = cause.source();
     }
     text
+}
+
+/// Launch and own arrival times against the reference, when some UAV launches late or
+/// arrives at an offset (nothing otherwise, so the paper's table stays as it is).
+fn timing_table(f: &mut fmt::Formatter<'_>, schedule: &Schedule) -> fmt::Result {
+    let reference_s = schedule.reference_s;
+    if schedule
+        .uavs
+        .iter()
+        .all(|u| u.launch_s == 0.0 && u.target_arrival_s == reference_s)
+    {
+        return Ok(());
+    }
+    writeln!(f)?;
+    writeln!(
+        f,
+        "| UAV | launch s | own arrival s | after reference s | flight time s |"
+    )?;
+    writeln!(f, "|---|---|---|---|---|")?;
+    for u in &schedule.uavs {
+        writeln!(
+            f,
+            "| {} | {:.3} | {:.3} | {:+.3} | {:.3} |",
+            u.uav_id,
+            u.launch_s,
+            u.arrival_s,
+            u.target_arrival_s - reference_s,
+            u.arrival_s - u.launch_s
+        )?;
+    }
+    Ok(())
 }
 
 fn maneuver_text(m: &Maneuver) -> String {

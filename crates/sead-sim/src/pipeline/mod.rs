@@ -31,11 +31,13 @@ mod separate;
 mod simulate;
 mod verify;
 
+use std::collections::BTreeMap;
+
 use sead_geom::ThreatField;
 use sead_ppg::{FlyableError, PathObjective, PlanStatus, PlannerKind, PpgError};
 use sead_rendezvous::{
     ArrivalMode, Leg, RendezvousError, RendezvousParams, Schedule, SwarmRng, arrive_at,
-    target_times_s,
+    check_time_on_target, target_times_s,
 };
 use sead_swarm::{derive_rng, fork_rng};
 
@@ -79,6 +81,15 @@ impl Default for PipelineOptions {
 #[derive(Clone, Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PipelineError {
+    /// The feasibility checks before planning showed that this UAV cannot be planned
+    /// (its rendezvous point is unreachable, or a pose is boxed in): it was not planned.
+    #[error("{reason}")]
+    Infeasible {
+        /// The UAV.
+        uav_id: String,
+        /// The check's finding, in words.
+        reason: String,
+    },
     /// The scenario's planner settings are rejected by the planner.
     #[error("planner {} rejects its settings", kind.display_name())]
     PlannerConfig {
@@ -184,6 +195,8 @@ pub enum PipelineError {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum FailedStage {
+    /// The feasibility checks before planning rejected the UAV; no planner ran for it.
+    Feasibility,
     /// The planner found no threat-free waypoints (or rejected the request).
     Planning,
     /// The flyable (Dubins) path through the waypoints could not be built or enters a threat.
@@ -196,6 +209,7 @@ impl FailedStage {
     /// The stage in words (`planning`, `smoothing`, `rendezvous`).
     pub fn name(self) -> &'static str {
         match self {
+            FailedStage::Feasibility => "feasibility",
             FailedStage::Planning => "planning",
             FailedStage::Smoothing => "smoothing",
             FailedStage::Rendezvous => "rendezvous",
@@ -217,6 +231,7 @@ pub struct UavFailure {
 impl UavFailure {
     fn new(uav_id: &str, error: PipelineError) -> Self {
         let stage = match error {
+            PipelineError::Infeasible { .. } => FailedStage::Feasibility,
             PipelineError::Planner { .. } | PipelineError::NoPath { .. } => FailedStage::Planning,
             PipelineError::SmoothedPathEntersThreat { .. } | PipelineError::Path { .. } => {
                 FailedStage::Smoothing
@@ -357,6 +372,21 @@ pub fn plan_mission_observed(
     options: &PipelineOptions,
     observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<MissionPlan, PipelineError> {
+    plan_mission_excluding(scenario, options, &BTreeMap::new(), observer)
+}
+
+/// [`plan_mission_observed`] without planning the UAVs of `excluded` (UAV id -> the reason,
+/// e.g. a feasibility finding): each is reported as failed at the
+/// [`FailedStage::Feasibility`] stage, and the others are planned as usual.
+///
+/// # Errors
+/// As [`plan_mission_observed`].
+pub fn plan_mission_excluding(
+    scenario: &ValidScenario,
+    options: &PipelineOptions,
+    excluded: &BTreeMap<String, String>,
+    observer: &(dyn Fn(Progress<'_>) + Sync),
+) -> Result<MissionPlan, PipelineError> {
     if !(options.simulation_step_s.is_finite() && options.simulation_step_s > 0.0) {
         return Err(PipelineError::InvalidOption {
             name: "simulation_step_s",
@@ -371,7 +401,7 @@ pub fn plan_mission_observed(
     observer(Progress::PlanningStarted {
         uavs: scenario.uavs().len(),
     });
-    let planned = plan::plan_paths(scenario, options.swarm_objective, observer)?;
+    let planned = plan::plan_paths(scenario, options.swarm_objective, excluded, observer)?;
     let mut failures = Vec::new();
     let mut paths = Vec::with_capacity(planned.len());
     for (uav, result) in scenario.uavs().iter().zip(planned) {
@@ -420,7 +450,9 @@ fn coordinate_arrival(
         let Some(uav) = scenario.uav(&p.uav_id) else {
             continue;
         };
-        match Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe) {
+        match Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe)
+            .and_then(|leg| leg.with_launch_s(uav.launch_s))
+        {
             Ok(leg) => {
                 legs.push(leg);
                 kept.push(p);
@@ -454,6 +486,9 @@ fn coordinate_arrival(
     let params = RendezvousParams::default();
     let mode = arrival_of_planned(scenario.arrival(), &legs);
     let (reference_s, targets) = target_times_s(&legs, &mode, params.reference_s)?;
+    if let Some(requested_s) = mode.requested_s() {
+        check_time_on_target(&legs, &targets, reference_s, requested_s)?;
+    }
     let streams: Vec<SwarmRng> = legs.iter().map(|_| fork_rng(&mut rng)).collect();
     let mut uavs = Vec::with_capacity(legs.len());
     let mut paths = Vec::with_capacity(legs.len());
@@ -474,12 +509,24 @@ fn coordinate_arrival(
 fn arrival_of_planned(mode: &ArrivalMode, legs: &[Leg]) -> ArrivalMode {
     match mode {
         ArrivalMode::Offsets { offsets_s } => ArrivalMode::Offsets {
-            offsets_s: offsets_s
-                .iter()
-                .filter(|(id, _)| legs.iter().any(|l| l.uav_id() == id.as_str()))
-                .map(|(id, &o)| (id.clone(), o))
-                .collect(),
+            offsets_s: offsets_of_planned(offsets_s, legs),
+        },
+        ArrivalMode::TimeOnTarget { at_s, offsets_s } => ArrivalMode::TimeOnTarget {
+            at_s: *at_s,
+            offsets_s: offsets_of_planned(offsets_s, legs),
         },
         other => other.clone(),
     }
+}
+
+/// `offsets_s` without the UAVs that have no leg.
+fn offsets_of_planned(
+    offsets_s: &std::collections::BTreeMap<String, f64>,
+    legs: &[Leg],
+) -> std::collections::BTreeMap<String, f64> {
+    offsets_s
+        .iter()
+        .filter(|(id, _)| legs.iter().any(|l| l.uav_id() == id.as_str()))
+        .map(|(id, &o)| (id.clone(), o))
+        .collect()
 }

@@ -68,6 +68,7 @@ pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective
 pub(super) fn plan_paths(
     scenario: &ValidScenario,
     swarm_objective: PathObjective,
+    excluded: &std::collections::BTreeMap<String, String>,
     observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<Vec<Result<UavPath, PipelineError>>, PipelineError> {
     let settings = scenario.planner();
@@ -83,7 +84,13 @@ pub(super) fn plan_paths(
         .uavs()
         .par_iter()
         .map(|uav| {
-            let planned = plan_uav(scenario, planner.as_ref(), uav, hint);
+            let planned = match excluded.get(&uav.uav_id) {
+                Some(reason) => Err(PipelineError::Infeasible {
+                    uav_id: uav.uav_id.clone(),
+                    reason: reason.clone(),
+                }),
+                None => plan_uav(scenario, planner.as_ref(), uav, hint),
+            };
             observer(Progress::UavPlanned {
                 uav_id: &uav.uav_id,
                 ok: planned.is_ok(),

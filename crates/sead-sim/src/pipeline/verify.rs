@@ -60,7 +60,7 @@ pub(super) fn verify_all(scenario: &ValidScenario, schedule: &Schedule) -> Vec<U
                 field,
                 s.primitives(),
                 &s.profile,
-                s.target_arrival_s,
+                s.target_arrival_s - s.launch_s,
             ))
         })
         .collect()

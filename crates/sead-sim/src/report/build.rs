@@ -59,7 +59,9 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .schedule
         .uavs
         .iter()
-        .map(|s| sample_profiled_flight(s.primitives(), &s.profile, s.arrival_s, step_s))
+        .map(|s| {
+            sample_profiled_flight(s.primitives(), &s.profile, s.launch_s, s.arrival_s, step_s)
+        })
         .collect();
     // UAVs of a pair that could not be separated are not verified.
     let unseparated: Vec<&str> = plan
@@ -88,7 +90,7 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
                 sched,
                 (check, flight),
                 samples,
-                uav.threat_field(),
+                (uav.threat_field(), plan.schedule.reference_s),
             );
             if unseparated.contains(&uav.uav_id.as_str()) {
                 report.status = UavStatus::NotVerified;
@@ -176,7 +178,7 @@ fn uav_report(
     sched: &UavSchedule,
     (check, flight): (&UavCheck, &UavFlight),
     samples: &[FlightSample],
-    field: &ThreatField,
+    (field, reference_s): (&ThreatField, f64),
 ) -> UavReport {
     let dpl_before_m = path.chain.length_m();
     let original = path.chain.primitives();
@@ -204,12 +206,14 @@ fn uav_report(
         dpl_before_m,
         dpl_after_m: sched.path.length_m(),
         time_window: TimeWindowReport {
-            t_min_s: uav.airframe.min_time_s(dpl_before_m),
-            t_max_s: uav.airframe.max_time_s(dpl_before_m),
+            t_min_s: uav.launch_s + uav.airframe.min_time_s(dpl_before_m),
+            t_max_s: uav.launch_s + uav.airframe.max_time_s(dpl_before_m),
         },
         maneuver: maneuver_report(&sched.maneuver, &original, sched.added_length_m()),
-        speed_profile: speed_sections(&sched.profile),
-        path: path_pieces(sched.primitives(), &sched.profile),
+        speed_profile: speed_sections(&sched.profile, sched.launch_s),
+        path: path_pieces(sched.primitives(), &sched.profile, sched.launch_s),
+        launch_s: sched.launch_s,
+        arrival_after_reference_s: sched.target_arrival_s - reference_s,
         target_arrival_s: sched.target_arrival_s,
         arrival_s: sched.arrival_s,
         eta_error_s: sched.eta_error_s,
@@ -314,9 +318,9 @@ fn point_along(prims: &[Primitive], s_m: f64) -> Point2 {
     prims.last().map(Primitive::end_point).unwrap_or_default()
 }
 
-/// The constant-speed sections of `profile` in time.
-fn speed_sections(profile: &SpeedProfile) -> Vec<SpeedSection> {
-    let mut from_s = 0.0;
+/// The constant-speed sections of `profile` in time, after a launch at `launch_s`.
+fn speed_sections(profile: &SpeedProfile, launch_s: f64) -> Vec<SpeedSection> {
+    let mut from_s = launch_s;
     profile
         .sections()
         .iter()
@@ -333,13 +337,14 @@ fn speed_sections(profile: &SpeedProfile) -> Vec<SpeedSection> {
         .collect()
 }
 
-/// The flown primitives with their start times along `profile`.
-fn path_pieces(prims: &[Primitive], profile: &SpeedProfile) -> Vec<PathPiece> {
+/// The flown primitives with their start times along `profile` after a launch at
+/// `launch_s`.
+fn path_pieces(prims: &[Primitive], profile: &SpeedProfile, launch_s: f64) -> Vec<PathPiece> {
     let mut start_m = 0.0;
     prims
         .iter()
         .map(|p| {
-            let start_time_s = profile.time_at_s(start_m);
+            let start_time_s = launch_s + profile.time_at_s(start_m);
             let length_m = p.length_m();
             start_m += length_m;
             match *p {

@@ -193,6 +193,10 @@ pub struct StartSpec {
     /// Start heading, compass degrees: clockwise from north (90 is east).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading_compass_deg: Option<f64>,
+    /// Launch time, seconds after the mission's time 0 (>= 0; default 0): the UAV waits at
+    /// its start until then, and its arrival time counts from time 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_s: Option<f64>,
 }
 
 /// A target and its rendezvous points (paper Sec. 2.2, Table 7).

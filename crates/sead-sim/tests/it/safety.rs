@@ -123,11 +123,12 @@ fn one_unreachable_uav_leaves_the_others_planned_and_reported() {
     let stderr = text(&out.stderr);
     let stdout = text(&out.stdout);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
+    // The feasibility checks find C walled in: no planner runs for it.
     assert!(
-        stderr.contains("UAV C: planner RRT found no threat-free path"),
+        stderr.contains("C: the rendezvous point cannot be reached from the start"),
         "{stderr}"
     );
-    assert!(stdout.contains("| C | FAILED (planning)"), "{stdout}");
+    assert!(stdout.contains("| C | FAILED (feasibility)"), "{stdout}");
     let r = report(&dir);
     assert_eq!(r["outcome"]["complete"], false);
     let planned: Vec<&str> = r["uavs"]
@@ -144,12 +145,12 @@ fn one_unreachable_uav_leaves_the_others_planned_and_reported() {
     assert_eq!(failed["uav_id"], "C");
     assert_eq!(failed["target_id"], "TC");
     assert_eq!(failed["status"], "failed");
-    assert_eq!(failed["stage"], "planning");
+    assert_eq!(failed["stage"], "feasibility");
     assert!(
         failed["cause"]
             .as_str()
             .unwrap()
-            .contains("no threat-free path")
+            .contains("walled in by threats[0] (circle)")
     );
     let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap();
     assert!(summary.contains("## UAVs not planned"), "{summary}");

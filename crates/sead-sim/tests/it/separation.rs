@@ -97,7 +97,7 @@ proptest! {
             // Zero exposure with the safety radius, exactly and at every dense sample.
             let exposure: f64 = u.primitives().iter().map(|p| field.exposure_m(p)).sum();
             prop_assert_eq!(exposure, 0.0);
-            let samples = sample_profiled_flight(u.primitives(), &u.profile, u.arrival_s, step_s);
+            let samples = sample_profiled_flight(u.primitives(), &u.profile, u.launch_s, u.arrival_s, step_s);
             for smp in &samples {
                 prop_assert!(!field.contains(smp.position), "{} inside at {}", u.uav_id, smp.t_s);
             }
