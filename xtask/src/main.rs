@@ -4,6 +4,7 @@
 #![allow(clippy::print_stdout)]
 
 mod ci;
+mod fuzz;
 mod golden;
 #[cfg(test)]
 mod repo_checks;
@@ -31,6 +32,8 @@ struct Cli {
 enum Task {
     /// Run what CI runs: fmt check, clippy, all tests (doc and property tests included), examples.
     Ci(ci::Args),
+    /// Run the seeded mutation fuzzer over the fixtures (`--minutes N`); findings go to target/fuzz-findings/.
+    Fuzz(fuzz::Args),
     /// Compare `sead plan` and the paper reproductions with fixtures/golden/ (`--bless` rewrites them).
     Golden(golden::Args),
     /// Print the paper's Table 2 (six Dubins words, corrected) and the Sec. 3.2 chain example.
@@ -48,6 +51,7 @@ enum Task {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Ci(args) => ci::run(args),
+        Task::Fuzz(args) => fuzz::run(args),
         Task::Golden(args) => golden::run(args),
         Task::ReproduceTable2(args) => reproduce_table2::run(args),
         Task::ReproduceTable3(args) => reproduce_table3::run(args),

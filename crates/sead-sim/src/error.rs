@@ -78,6 +78,38 @@ impl fmt::Display for Problem {
 // problem has a `source()`: an error chain would print the geometry error twice.
 impl std::error::Error for Problem {}
 
+/// A number as a message shows it: plainly, or in scientific notation when very large or
+/// very small (`1e300`, not three hundred digits).
+struct Compact(f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude != 0.0 && !(1e-4..1e9).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+/// A unit after a number: ` m`, or nothing for a ratio.
+struct Unit<'a>(&'a str);
+
+impl fmt::Display for Unit<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_empty() {
+            Ok(())
+        } else {
+            write!(f, " {}", self.0)
+        }
+    }
+}
+
+/// At most this many problems of one file are shown (by `sead` and by the
+/// [`ValidationErrors`] message), followed by the count of the others.
+pub const MAX_REPORTED_PROBLEMS: usize = 50;
+
 /// Every problem found while validating one scenario (never empty).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ValidationErrors {
@@ -97,8 +129,11 @@ impl fmt::Display for ValidationErrors {
             if n == 1 { "" } else { "s" },
             self.origin_name
         )?;
-        for p in &self.problems {
+        for p in self.problems.iter().take(MAX_REPORTED_PROBLEMS) {
             write!(f, "\n  {p}")?;
+        }
+        if n > MAX_REPORTED_PROBLEMS {
+            write!(f, "\n  ... and {} more", n - MAX_REPORTED_PROBLEMS)?;
         }
         Ok(())
     }
@@ -139,7 +174,10 @@ pub enum ProblemKind {
         unit: &'static str,
     },
     /// A quantity is outside its allowed range.
-    #[error("must be in [{min}, {max}] {unit}, got {value} {unit}")]
+    #[error(
+        "must be in [{}, {}]{}, got {}{}",
+        Compact(*min), Compact(*max), Unit(unit), Compact(*value), Unit(unit)
+    )]
     OutOfRange {
         /// The value given.
         value: f64,
@@ -149,6 +187,16 @@ pub enum ProblemKind {
         max: f64,
         /// Unit.
         unit: &'static str,
+    },
+    /// A count (a setting or the length of a list) is outside its allowed range.
+    #[error("must be in [{min}, {max}], got {value}")]
+    CountOutOfRange {
+        /// The value given.
+        value: u64,
+        /// Smallest allowed value.
+        min: u64,
+        /// Largest allowed value.
+        max: u64,
     },
     /// A count setting is too small.
     #[error("must be at least {min}, got {value}")]

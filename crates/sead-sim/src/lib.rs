@@ -39,6 +39,7 @@ pub mod bounds;
 pub mod chart;
 pub mod draw;
 pub mod error;
+pub mod fuzz;
 pub mod map;
 pub mod outputs;
 pub mod pipeline;

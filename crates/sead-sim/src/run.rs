@@ -24,6 +24,7 @@ use std::time::Instant;
 use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
+use crate::error::{Problem, ProblemKind};
 use crate::map::map_svg;
 use crate::outputs::{OutputFile, charts, data_files};
 use crate::pipeline::{
@@ -32,6 +33,7 @@ use crate::pipeline::{
 use crate::report::{
     FORMAT_VERSION, Override, Report, ReportInput, Timings, UavTiming, report_from_plan,
 };
+use crate::scenario::limits;
 use crate::scenario::{PlannerSettings, Scenario};
 use crate::trajectory::FlightSample;
 
@@ -155,10 +157,66 @@ pub fn pictures(report: &Report) -> Result<Vec<OutputFile>, ValidationErrors> {
     Ok(files)
 }
 
+/// The name command-line problems go by (they have no line and column).
+pub const COMMAND_LINE: &str = "command line";
+
+/// Checks the command-line settings against the scenario limits
+/// ([`crate::scenario::limits`]): `--population`, `--iterations` (the swarm's or the RRT
+/// family's, for the planner in `settings`) and `--step-s`.
+///
+/// # Errors
+/// [`ValidationErrors`] naming each option out of range, with the allowed range.
+pub fn check_command_line(
+    options: &RunOptions,
+    settings: &PlannerSettings,
+) -> Result<(), ValidationErrors> {
+    let mut problems = Vec::new();
+    let mut push = |option: &str, kind: ProblemKind| {
+        problems.push(Problem {
+            origin_name: COMMAND_LINE.to_owned(),
+            field_path: option.to_owned(),
+            location: None,
+            kind,
+        });
+    };
+    let o = &options.overrides;
+    if let Some(population) = o.population
+        && !limits::POPULATION.contains(population.into())
+    {
+        push(
+            "--population",
+            limits::POPULATION.problem(population.into()),
+        );
+    }
+    if let Some(iterations) = o.iterations {
+        let limit = if settings.method.is_swarm() {
+            limits::ITERATIONS
+        } else {
+            limits::RRT_ITERATIONS
+        };
+        if !limit.contains(iterations.into()) {
+            push("--iterations", limit.problem(iterations.into()));
+        }
+    }
+    let step_s = options.pipeline.simulation_step_s;
+    if !limits::SIMULATION_STEP_S.contains(step_s) {
+        push("--step-s", limits::SIMULATION_STEP_S.problem(step_s));
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(ValidationErrors {
+            origin_name: COMMAND_LINE.to_owned(),
+            problems,
+        })
+    }
+}
+
 /// Plans `source` (read from `source_name`) with `overrides` applied.
 ///
 /// # Errors
-/// [`RunError::Invalid`] when the scenario with its overrides is invalid,
+/// [`RunError::Invalid`] when the scenario with its overrides is invalid or a command-line
+/// setting is out of range ([`check_command_line`]),
 /// [`RunError::Pipeline`] when no mission could be planned.
 pub fn plan_run(
     source: &Scenario,
@@ -180,6 +238,7 @@ pub fn plan_run_observed(
 ) -> Result<PlanRun, RunError> {
     let mut planned = source.clone();
     let applied = options.overrides.apply(&mut planned.planner);
+    check_command_line(options, &planned.planner).map_err(RunError::Invalid)?;
     let valid = planned.validate().map_err(RunError::Invalid)?;
     let started = Instant::now();
     let plan =

@@ -3,6 +3,11 @@
 //! A flight at constant speed `v` along primitives is sampled at `t = k * step` (the last
 //! sample clamped to the arrival time), the pose taken at arc length `v * t`: the same
 //! instants as the pipeline's flight simulation.
+//!
+//! Samples are bounded whatever the schedule: [`bounded_step_s`] coarsens the step so that
+//! no UAV has more than [`MAX_SAMPLES_PER_UAV`] samples and the team no more than
+//! [`MAX_SAMPLES_TEAM`] (a long arrival offset or a tiny step cannot allocate gigabytes;
+//! `trajectory.csv` stays below about 60 MB).
 
 use std::fmt::Write as _;
 
@@ -21,8 +26,44 @@ pub struct FlightSample {
     pub speed_mps: f64,
 }
 
+/// Most samples of one UAV's flight (simulation and `trajectory.csv`).
+pub const MAX_SAMPLES_PER_UAV: usize = 100_000;
+
+/// Most samples of the whole team's flights together.
+pub const MAX_SAMPLES_TEAM: usize = 1_000_000;
+
+/// The time step actually used for a team of `uavs` UAVs whose last arrival is
+/// `longest_arrival_s`: the requested `step_s`, or the smallest coarser step that keeps
+/// every flight within [`MAX_SAMPLES_PER_UAV`] samples and the team within
+/// [`MAX_SAMPLES_TEAM`]. Every UAV uses the same step, so samples of equal index are
+/// simultaneous.
+pub fn bounded_step_s(step_s: f64, longest_arrival_s: f64, uavs: usize) -> f64 {
+    let per_uav = MAX_SAMPLES_PER_UAV.min(MAX_SAMPLES_TEAM / uavs.max(1));
+    // Steps k = 0..=ceil(arrival / step): two samples of slack for the rounding of ceil.
+    let intervals = per_uav.saturating_sub(2).max(1) as f64;
+    let coarsest_needed_s = longest_arrival_s.max(0.0) / intervals;
+    if coarsest_needed_s.is_finite() && coarsest_needed_s > step_s {
+        coarsest_needed_s
+    } else {
+        step_s
+    }
+}
+
+/// The number of steps after take-off of a flight of `arrival_s` at `step_s` (samples are
+/// this plus one), never more than [`MAX_SAMPLES_PER_UAV`] - 1.
+pub fn step_count(arrival_s: f64, step_s: f64) -> usize {
+    let steps = (arrival_s.max(0.0) / step_s).ceil();
+    if steps.is_finite() {
+        // `as` saturates; the cap holds even for a step not from `bounded_step_s`.
+        (steps as usize).min(MAX_SAMPLES_PER_UAV - 1)
+    } else {
+        0
+    }
+}
+
 /// Samples a flight along `prims` at `speed_mps` from take-off to `arrival_s` every
-/// `step_s` seconds; the last sample is at `arrival_s`. Empty when `step_s` is not positive
+/// `step_s` seconds; the last sample is at `arrival_s` (at most [`MAX_SAMPLES_PER_UAV`]
+/// samples: pass a step from [`bounded_step_s`]). Empty when `step_s` is not positive
 /// or there is no primitive.
 pub fn sample_flight(
     prims: &[Primitive],
@@ -39,7 +80,7 @@ pub fn sample_flight(
         starts_m.push(total_m);
         total_m += p.length_m();
     }
-    let steps = (arrival_s.max(0.0) / step_s).ceil() as usize;
+    let steps = step_count(arrival_s, step_s);
     let mut cursor = 0;
     (0..=steps)
         .map(|k| {
@@ -116,6 +157,30 @@ mod tests {
             assert!(w[0].position.distance(w[1].position) <= speed * 1.0 + 1e-9);
         }
         assert!(sample_flight(&prims, speed, arrival, 0.0).is_empty());
+    }
+
+    #[test]
+    fn the_step_is_coarsened_only_when_the_samples_would_exceed_their_cap() {
+        // The paper's missions at 0.5 s: the step as asked.
+        assert_eq!(bounded_step_s(0.5, 900.0, 8), 0.5);
+        // A day at 1 ms for one UAV: at most MAX_SAMPLES_PER_UAV samples.
+        let step = bounded_step_s(1e-3, 86_400.0, 1);
+        assert!(step > 1e-3);
+        assert!(step_count(86_400.0, step) < MAX_SAMPLES_PER_UAV);
+        // 256 UAVs share the team's cap.
+        let step = bounded_step_s(1e-3, 86_400.0, 256);
+        assert!(256 * (step_count(86_400.0, step) + 1) <= MAX_SAMPLES_TEAM);
+        // Whatever the step, no more samples than the cap, and none for nonsense.
+        assert_eq!(step_count(1e12, 1e-9), MAX_SAMPLES_PER_UAV - 1);
+        assert_eq!(step_count(f64::NAN, 1.0), 0);
+        let prims = [Primitive::Segment(Segment::new(
+            Point2::new(0.0, 0.0),
+            Point2::new(100.0, 0.0),
+        ))];
+        assert_eq!(
+            sample_flight(&prims, 1e-6, 1e8, 1e-3).len(),
+            MAX_SAMPLES_PER_UAV
+        );
     }
 
     #[test]

@@ -2,13 +2,17 @@
 //! codes, logging, and each subcommand.
 
 mod plan;
+mod snippet;
+
+use snippet::Excerpt;
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use miette::{LabeledSpan, NamedSource, Report};
+use miette::{LabeledSpan, Report};
 use sead_sim::bounds::dubins_bounds;
+use sead_sim::error::MAX_REPORTED_PROBLEMS;
 use sead_sim::report::{self, Report as MissionReport};
 use sead_sim::run::pictures;
 use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario, ValidScenario};
@@ -181,6 +185,17 @@ pub fn read_source(file: Option<&Path>) -> Result<Source, Failure> {
         });
     };
     let name = file.display().to_string();
+    // A file larger than the parser accepts is not read (it could be any size).
+    if let Ok(meta) = std::fs::metadata(file)
+        && meta.len() > scenario::MAX_SCENARIO_BYTES as u64
+    {
+        error(&format!(
+            "{name}: the scenario is {} bytes long, more than the {} bytes (8 MiB) allowed",
+            meta.len(),
+            scenario::MAX_SCENARIO_BYTES
+        ));
+        return Err(Failure::Invalid);
+    }
     match std::fs::read_to_string(file) {
         Ok(text) => Ok(Source {
             text,
@@ -229,11 +244,11 @@ impl Source {
         Failure::Invalid
     }
 
-    /// Prints each problem once: a plain `file:line:col: path: message` line (easy to grep)
-    /// and a miette snippet of the source around it.
+    /// Prints each problem once, the first [`MAX_REPORTED_PROBLEMS`] only (then how many
+    /// more): a plain `file:line:col: path: message` line (easy to grep) and a miette
+    /// snippet of its line around it ([`snippet::Excerpt`]: the cost of each is bounded).
     fn show(&self, problems: &[&Problem]) {
-        let text = &self.text;
-        for &p in problems {
+        for &p in problems.iter().take(MAX_REPORTED_PROBLEMS) {
             eprintln!("{p}");
             let Some(loc) = p.location else { continue };
             let label = if p.field_path.is_empty() {
@@ -241,29 +256,26 @@ impl Source {
             } else {
                 p.field_path.clone()
             };
-            let start = floor_char_boundary(text, loc.offset);
-            let mut end = (start + loc.len.max(1)).min(text.len());
-            while !text.is_char_boundary(end) {
-                end += 1;
-            }
-            let report = miette::miette!(
-                labels = vec![LabeledSpan::at(start..end, label)],
-                "{}",
-                p.kind
-            )
-            .with_source_code(NamedSource::new(&self.name, text.clone()));
+            let (excerpt, span) = Excerpt::around(
+                &self.name,
+                &self.text,
+                (loc.offset, loc.len),
+                (loc.line, loc.col),
+            );
+            let report = miette::miette!(labels = vec![LabeledSpan::at(span, label)], "{}", p.kind)
+                .with_source_code(excerpt);
             eprintln!("{report:?}");
         }
+        if let Some(more) = problems.len().checked_sub(MAX_REPORTED_PROBLEMS)
+            && more > 0
+        {
+            eprintln!(
+                "... and {more} more problem{} in {} (not shown)",
+                if more == 1 { "" } else { "s" },
+                self.name
+            );
+        }
     }
-}
-
-/// The largest char boundary of `text` at or before `offset`.
-fn floor_char_boundary(text: &str, offset: usize) -> usize {
-    let mut i = offset.min(text.len());
-    while !text.is_char_boundary(i) {
-        i -= 1;
-    }
-    i
 }
 
 /// stderr is a terminal (a progress bar is drawn only then).

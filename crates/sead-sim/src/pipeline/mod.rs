@@ -232,13 +232,11 @@ pub fn plan_mission_observed(
     options: &PipelineOptions,
     observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<MissionPlan, PipelineError> {
-    if !(options.simulation_step_s.is_finite() && options.simulation_step_s > 0.0) {
+    let step_limit = crate::scenario::limits::SIMULATION_STEP_S;
+    if !step_limit.contains(options.simulation_step_s) {
         return Err(PipelineError::InvalidOption {
             name: "simulation_step_s",
-            reason: format!(
-                "must be positive and finite, got {}",
-                options.simulation_step_s
-            ),
+            reason: step_limit.problem(options.simulation_step_s).to_string(),
         });
     }
     // Each stage tests a UAV against ValidUav::threat_field: its threats inflated by its

@@ -5,6 +5,7 @@ use sead_geom::{Point2, Primitive};
 use sead_rendezvous::Schedule;
 
 use crate::scenario::ValidScenario;
+use crate::trajectory::{bounded_step_s, step_count};
 
 /// One UAV's simulated flight.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,7 +25,8 @@ pub struct UavFlight {
 /// The simulated flight of the whole team.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
-    /// Time step, seconds.
+    /// Time step, seconds: the requested step, or a coarser one when the flights would
+    /// exceed the sample cap ([`crate::trajectory::bounded_step_s`]).
     pub step_s: f64,
     /// One flight per UAV, in scenario order.
     pub flights: Vec<UavFlight>,
@@ -46,7 +48,15 @@ fn position_at(prims: &[Primitive], starts_m: &[f64], cursor: &mut usize, s_m: f
 }
 
 /// Flies every UAV at its scheduled speed with a fixed time step.
+/// The step is `step_s`, made coarser by [`bounded_step_s`] when the samples would exceed
+/// their cap.
 pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f64) -> Simulation {
+    let longest_arrival_s = schedule
+        .uavs
+        .iter()
+        .map(|s| s.arrival_s)
+        .fold(0.0, f64::max);
+    let step_s = bounded_step_s(step_s, longest_arrival_s, schedule.uavs.len());
     let tracks: Vec<Vec<Point2>> = schedule
         .uavs
         .par_iter()
@@ -58,7 +68,7 @@ pub(super) fn simulate(scenario: &ValidScenario, schedule: &Schedule, step_s: f6
                 starts_m.push(total);
                 total += p.length_m();
             }
-            let steps = (s.arrival_s / step_s).ceil() as usize;
+            let steps = step_count(s.arrival_s, step_s);
             let mut cursor = 0;
             (0..=steps)
                 .map(|k| {

@@ -53,7 +53,9 @@ impl From<Pose2> for PoseReport {
 /// which the clearances and closest approaches are measured and `trajectory.csv` is written.
 pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSample>>) {
     let plan = input.plan;
-    let step_s = input.options.simulation_step_s;
+    // The simulation's step: the requested one, coarsened when the samples would exceed
+    // their cap.
+    let step_s = plan.simulation.step_s;
     let flights: Vec<Vec<FlightSample>> = plan
         .schedule
         .uavs

@@ -103,7 +103,9 @@ pub struct RunSettings {
     pub planner_name: String,
     /// What the swarm planners' fitness measured.
     pub swarm_objective: SwarmObjective,
-    /// Time step of the flight simulation and of `trajectory.csv`, seconds.
+    /// Time step of the flight simulation and of `trajectory.csv`, seconds: the requested
+    /// step (`--step-s`), or the coarser one used to keep the samples within their cap
+    /// (`sead_sim::trajectory::bounded_step_s`).
     pub simulation_step_s: f64,
     /// The distance two flying UAVs had to keep (`--min-separation-m`), metres; `null` when
     /// none was required.

@@ -27,6 +27,7 @@ pub use sead_ppg::PlannerKind;
 /// rendezvous crate's type (`Simultaneous`, or `Offsets(offsets_s: {"U2": 30.0})`).
 pub use sead_rendezvous::ArrivalMode;
 pub use spans::{Location, SpanIndex};
+pub use validate::limits;
 pub use validate::{ValidArea, ValidScenario, ValidTarget, ValidUav};
 
 use crate::error::{Problem, ScenarioError};
@@ -237,6 +238,31 @@ impl Default for RrtSettings {
     }
 }
 
+/// The largest scenario text read, bytes (8 MiB: several times the largest file the limits
+/// allow, [`limits`]); a longer text is rejected before it is parsed, so that neither the
+/// parser nor the span index can take much memory.
+pub const MAX_SCENARIO_BYTES: usize = 8 << 20;
+
+/// The problem of a text longer than [`MAX_SCENARIO_BYTES`], if it is.
+fn check_size(text_len: usize, origin_name: &str) -> Result<(), ScenarioError> {
+    if text_len <= MAX_SCENARIO_BYTES {
+        return Ok(());
+    }
+    Err(ScenarioError::Parse(Box::new(Problem::parse(
+        origin_name,
+        String::new(),
+        Location {
+            line: 1,
+            col: 1,
+            offset: 0,
+            len: 0,
+        },
+        format!(
+            "the scenario is {text_len} bytes long, more than the {MAX_SCENARIO_BYTES} bytes (8 MiB) allowed"
+        ),
+    ))))
+}
+
 /// The RON options every scenario is read with: `implicit_some` (write `origin: (..)`,
 /// not `origin: Some((..))`).
 pub fn ron_options() -> ron::Options {
@@ -249,8 +275,10 @@ pub fn ron_options() -> ron::Options {
 /// and the line and column; call [`Scenario::validate`] for the semantic checks.
 ///
 /// # Errors
-/// [`ScenarioError::Parse`] for the first syntax or type error.
+/// [`ScenarioError::Parse`] for the first syntax or type error, or a text longer than
+/// [`MAX_SCENARIO_BYTES`].
 pub fn parse_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioError> {
+    check_size(text.len(), origin_name)?;
     let spans = Arc::new(SpanIndex::new(text));
     let options = ron_options();
     let mut de = ron::Deserializer::from_str_with_options(text, &options)
@@ -279,6 +307,7 @@ pub fn parse_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioErro
 /// # Errors
 /// [`ScenarioError::Parse`] for the first syntax or type error.
 pub fn parse_json_str(text: &str, origin_name: &str) -> Result<Scenario, ScenarioError> {
+    check_size(text.len(), origin_name)?;
     let spans = Arc::new(SpanIndex::new(text));
     let json_error = |e: serde_json::Error, field_path: String| {
         let at = (e.line(), e.column());
@@ -332,10 +361,17 @@ pub fn parse_named(text: &str, origin_name: &str) -> Result<Scenario, ScenarioEr
 /// [`parse_named`] (JSON for a `.json` file, RON otherwise).
 pub fn load_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+    let io_error = |source| ScenarioError::Io {
         path: path.to_path_buf(),
         source,
-    })?;
+    };
+    // A huge file is rejected by its size, before it is read.
+    let len = std::fs::metadata(path).map_err(io_error)?.len();
+    check_size(
+        usize::try_from(len).unwrap_or(usize::MAX),
+        &path.display().to_string(),
+    )?;
+    let text = std::fs::read_to_string(path).map_err(io_error)?;
     parse_named(&text, &path.display().to_string())
 }
 

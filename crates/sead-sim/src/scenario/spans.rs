@@ -39,11 +39,12 @@ impl SpanIndex {
             line_starts,
             values: HashMap::new(),
         };
-        let tokens = tokenize(text);
         let mut parser = Parser {
-            tokens: &tokens,
-            pos: 0,
+            lexer: Lexer { text, i: 0 },
+            lookahead: std::collections::VecDeque::new(),
+            last_end: 0,
             values: &mut index.values,
+            quiet: 0,
         };
         parser.document();
         index
@@ -149,13 +150,38 @@ struct Token<'a> {
     end: usize,
 }
 
-fn tokenize(text: &str) -> Vec<Token<'_>> {
+/// The tokens of a text, one at a time (a whole file's tokens would take many times the
+/// text's memory).
+struct Lexer<'a> {
+    text: &'a str,
+    i: usize,
+}
+
+impl<'a> Lexer<'a> {
+    /// The next token, or `None` at the end of the text.
+    fn next_token(&mut self) -> Option<Token<'a>> {
+        let text = self.text;
+        let bytes = text.as_bytes();
+        let mut i = self.i;
+        let mut out = None;
+        while out.is_none() && i < bytes.len() {
+            let c = bytes[i];
+            let start = i;
+            out = lex_one(text, c, start, &mut i);
+        }
+        self.i = i;
+        out
+    }
+}
+
+/// Lexes from byte `start` (whose byte is `c`), advancing `*i`; a token, or `None` for
+/// whitespace, comments and skipped characters.
+fn lex_one<'a>(text: &'a str, c: u8, start: usize, i: &mut usize) -> Option<Token<'a>> {
     let bytes = text.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < bytes.len() {
-        let c = bytes[i];
-        let start = i;
+    let mut out = None;
+    {
+        let i_ref = i;
+        let mut i = *i_ref;
         match c {
             b' ' | b'\t' | b'\r' | b'\n' => i += 1,
             b'/' if bytes.get(i + 1) == Some(&b'/') => {
@@ -182,7 +208,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
             }
             b'(' | b')' | b'[' | b']' | b'{' | b'}' | b',' | b':' | b'#' | b'!' => {
                 i += 1;
-                out.push(Token {
+                out = Some(Token {
                     tok: Tok::Punct(c as char),
                     start,
                     end: i,
@@ -195,7 +221,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                 }
                 let content_end = i.min(bytes.len());
                 i = (i + 1).min(bytes.len());
-                out.push(Token {
+                out = Some(Token {
                     tok: Tok::Scalar(text.get(start + 1..content_end).unwrap_or("")),
                     start,
                     end: i,
@@ -207,7 +233,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                     i += if bytes[i] == b'\\' { 2 } else { 1 };
                 }
                 i = (i + 1).min(bytes.len());
-                out.push(Token {
+                out = Some(Token {
                     tok: Tok::Scalar(text.get(start..i).unwrap_or("")),
                     start,
                     end: i,
@@ -233,7 +259,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                 }
                 let content_end = j.min(bytes.len());
                 i = (j + closing.len()).min(bytes.len());
-                out.push(Token {
+                out = Some(Token {
                     tok: Tok::Scalar(text.get(content_start..content_end).unwrap_or("")),
                     start,
                     end: i,
@@ -254,7 +280,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                 } else {
                     Tok::Ident(name)
                 };
-                out.push(Token { tok, start, end: i });
+                out = Some(Token { tok, start, end: i });
             }
             c if c.is_ascii_digit() || c == b'-' || c == b'+' || c == b'.' => {
                 i += 1;
@@ -265,7 +291,7 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                 {
                     i += 1;
                 }
-                out.push(Token {
+                out = Some(Token {
                     tok: Tok::Scalar(text.get(start..i).unwrap_or("")),
                     start,
                     end: i,
@@ -279,36 +305,53 @@ fn tokenize(text: &str) -> Vec<Token<'_>> {
                     .map_or(1, char::len_utf8);
             }
         }
+        *i_ref = i;
     }
     out
 }
 
 const MAX_DEPTH: usize = 64;
 
+/// Elements of one list recorded: beyond every list limit of the format, so a location is
+/// found for every element validation looks at, while a huge list costs no memory.
+const MAX_RECORDED_ELEMENTS: usize = 4096;
+
+/// Values recorded in all (a bound on the index's memory whatever the text).
+const MAX_RECORDED_VALUES: usize = 1 << 20;
+
 struct Parser<'t, 'a> {
-    tokens: &'t [Token<'a>],
-    pos: usize,
+    lexer: Lexer<'a>,
+    /// Tokens read ahead (at most two).
+    lookahead: std::collections::VecDeque<Token<'a>>,
+    /// End of the last token taken.
+    last_end: usize,
     values: &'t mut HashMap<String, (usize, usize)>,
+    /// Above zero inside a list element that is not recorded.
+    quiet: usize,
 }
 
 impl<'a> Parser<'_, 'a> {
-    fn peek(&self, ahead: usize) -> Option<Tok<'a>> {
-        self.tokens.get(self.pos + ahead).map(|t| t.tok)
+    fn peek(&mut self, ahead: usize) -> Option<Tok<'a>> {
+        while self.lookahead.len() <= ahead {
+            let t = self.lexer.next_token()?;
+            self.lookahead.push_back(t);
+        }
+        self.lookahead.get(ahead).map(|t| t.tok)
     }
 
     fn bump(&mut self) -> Option<Token<'a>> {
-        let t = self.tokens.get(self.pos).copied();
-        if t.is_some() {
-            self.pos += 1;
+        let t = match self.lookahead.pop_front() {
+            Some(t) => Some(t),
+            None => self.lexer.next_token(),
+        };
+        if let Some(t) = t {
+            self.last_end = t.end;
         }
         t
     }
 
     fn last_end(&self) -> usize {
-        self.pos
-            .checked_sub(1)
-            .and_then(|i| self.tokens.get(i))
-            .map_or(0, |t| t.end)
+        self.last_end
     }
 
     fn document(&mut self) {
@@ -342,7 +385,7 @@ impl<'a> Parser<'_, 'a> {
         let ok = match first.tok {
             Tok::Ident(name) => {
                 if self.peek(0) == Some(Tok::Punct('(')) {
-                    self.pos += 1;
+                    self.bump();
                     if name == "Some" {
                         let inner_ok = self.value(path.clone(), depth + 1);
                         inner_ok && self.expect(')')
@@ -359,7 +402,7 @@ impl<'a> Parser<'_, 'a> {
             Tok::Punct('{') => self.map_body(&path, depth),
             Tok::Punct(_) => false,
         };
-        if ok {
+        if ok && self.quiet == 0 && self.values.len() < MAX_RECORDED_VALUES {
             self.values.insert(path, (first.start, self.last_end()));
         }
         ok
@@ -367,7 +410,7 @@ impl<'a> Parser<'_, 'a> {
 
     fn expect(&mut self, c: char) -> bool {
         if self.peek(0) == Some(Tok::Punct(c)) {
-            self.pos += 1;
+            self.bump();
             true
         } else {
             false
@@ -389,7 +432,7 @@ impl<'a> Parser<'_, 'a> {
                 let Some(Tok::Ident(name)) = self.peek(0) else {
                     return false;
                 };
-                self.pos += 1;
+                self.bump();
                 if !self.expect(':') {
                     return false;
                 }
@@ -414,7 +457,11 @@ impl<'a> Parser<'_, 'a> {
             if self.expect(']') {
                 return true;
             }
-            if !self.value(format!("{path}[{index}]"), depth + 1) {
+            let quiet = index >= MAX_RECORDED_ELEMENTS;
+            self.quiet += usize::from(quiet);
+            let ok = self.value(format!("{path}[{index}]"), depth + 1);
+            self.quiet -= usize::from(quiet);
+            if !ok {
                 return false;
             }
             index += 1;

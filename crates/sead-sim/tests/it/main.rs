@@ -10,7 +10,9 @@ mod charts;
 mod cli;
 mod fixtures;
 mod format;
+mod fuzz;
 mod invalid;
+mod limits;
 #[cfg(feature = "cli")]
 mod outputs;
 mod pipeline;

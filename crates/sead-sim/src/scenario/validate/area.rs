@@ -2,6 +2,7 @@
 
 use super::ValidArea;
 use super::checker::Checker;
+use super::limits::{ALTITUDE_M, AREA_SIDE_M};
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
 
@@ -9,8 +10,17 @@ use crate::scenario::Scenario;
 pub(super) fn check_area(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidArea> {
     let min = cx.point("area.min_m", s.area.min_m);
     let max = cx.point("area.max_m", s.area.max_m);
+    let min_in_range = cx.coordinates_within("area.min_m", s.area.min_m);
+    let max_in_range = cx.coordinates_within("area.max_m", s.area.max_m);
+    if !(min_in_range && max_in_range) {
+        return None;
+    }
     match (min, max) {
-        (Some(min), Some(max)) if max.x > min.x && max.y > min.y => Some(ValidArea { min, max }),
+        (Some(min), Some(max)) if max.x > min.x && max.y > min.y => {
+            let side_x = cx.within("area.max_m[0]".into(), max.x - min.x, &AREA_SIDE_M);
+            let side_y = cx.within("area.max_m[1]".into(), max.y - min.y, &AREA_SIDE_M);
+            (side_x && side_y).then_some(ValidArea { min, max })
+        }
         (Some(_), Some(_)) => {
             cx.push(
                 "area.max_m".into(),
@@ -46,5 +56,7 @@ pub(super) fn check_origin(s: &Scenario, cx: &mut Checker<'_>) {
             );
         }
     }
-    cx.finite("origin.alt_m".into(), o.alt_m);
+    if let Some(alt_m) = cx.finite("origin.alt_m".into(), o.alt_m) {
+        cx.within("origin.alt_m".into(), alt_m, &ALTITUDE_M);
+    }
 }

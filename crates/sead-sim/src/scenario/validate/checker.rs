@@ -3,6 +3,7 @@
 use sead_geom::Point2;
 
 use super::ValidArea;
+use super::limits::{ANGLE_DEG, ANGLE_RAD};
 use crate::error::{Problem, ProblemKind};
 use crate::scenario::SpanIndex;
 use crate::scenario::spans::join_field;
@@ -100,10 +101,16 @@ impl Checker<'_> {
         rad: Option<f64>,
     ) -> Option<f64> {
         match (deg, rad) {
-            (Some(d), None) => self
-                .finite(join_field(path, &format!("{name}_deg")), d)
-                .map(f64::to_radians),
-            (None, Some(r)) => self.finite(join_field(path, &format!("{name}_rad")), r),
+            (Some(d), None) => {
+                let field = join_field(path, &format!("{name}_deg"));
+                let d = self.finite(field.clone(), d)?;
+                self.within(field, d, &ANGLE_DEG).then(|| d.to_radians())
+            }
+            (None, Some(r)) => {
+                let field = join_field(path, &format!("{name}_rad"));
+                let r = self.finite(field.clone(), r)?;
+                self.within(field, r, &ANGLE_RAD).then_some(r)
+            }
             (None, None) => {
                 self.push(path.to_owned(), ProblemKind::HeadingMissing { name });
                 None

@@ -12,6 +12,7 @@
 mod area;
 mod assemble;
 mod checker;
+pub mod limits;
 mod planner;
 mod targets;
 mod threats;
@@ -66,6 +67,9 @@ impl Scenario {
 
 /// Runs every step; `None` when a problem was found.
 fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
+    if !limits::check_list_lengths(s, cx) {
+        return None;
+    }
     let area = area::check_area(s, cx);
     area::check_origin(s, cx);
     let ids = UavIds::of(s);
@@ -77,7 +81,7 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
         threats: &threats,
     };
     let targets = targets::check_targets(s, cx, &context, &mut uavs);
-    uavs::check_uavs_placed(s, cx, area, &uavs, &threats);
+    uavs::check_uavs_placed(s, cx, &ids, (area, &threats), &uavs);
     planner::check_planner(s, cx);
     let arrival_offsets_s = planner::check_arrival(s, cx, &ids);
     if !cx.problems.is_empty() {

@@ -1,6 +1,7 @@
 //! Planner step: the planner settings and the arrival offsets.
 
 use super::checker::Checker;
+use super::limits::{ARRIVAL_OFFSET_S, check_planner_limits};
 use super::uavs::UavIds;
 use crate::error::ProblemKind;
 use crate::scenario::{ArrivalMode, Scenario};
@@ -27,6 +28,7 @@ pub(super) fn check_planner(s: &Scenario, cx: &mut Checker<'_>) {
         p.rrt.goal_tolerance_m,
         "m",
     );
+    check_planner_limits(s, cx);
 }
 
 /// Checks the arrival offsets (finite, >= 0, known UAVs) and returns each UAV's offset,
@@ -36,7 +38,9 @@ pub(super) fn check_arrival(s: &Scenario, cx: &mut Checker<'_>, ids: &UavIds<'_>
     if let ArrivalMode::Offsets { offsets_s } = &s.arrival {
         for (uav_id, &value) in offsets_s {
             let path = format!("arrival.offsets_s.{uav_id}");
-            let v = cx.non_negative(path.clone(), value, "s");
+            let v = cx
+                .non_negative(path.clone(), value, "s")
+                .filter(|&v| cx.within(path.clone(), v, &ARRIVAL_OFFSET_S));
             match ids.index_of(uav_id) {
                 None => cx.push(
                     path,

@@ -7,6 +7,7 @@ use sead_geom::{Point2, Pose2, Threat};
 
 use super::ValidArea;
 use super::checker::Checker;
+use super::limits::SIZE_M;
 use super::threats::check_outside_threats;
 use super::uavs::{Assignment, UavDraft, UavIds};
 use crate::error::ProblemKind;
@@ -66,11 +67,10 @@ pub(super) fn check_targets(
         if let Some(p) = position {
             cx.in_area(&pos_path, p, context.area);
         }
-        let attack_radius_m = cx.positive(
-            format!("{path}.attack_radius_m"),
-            target.attack_radius_m,
-            "m",
-        );
+        let attack_path = format!("{path}.attack_radius_m");
+        let attack_radius_m = cx
+            .positive(attack_path.clone(), target.attack_radius_m, "m")
+            .filter(|&r| cx.within(attack_path, r, &SIZE_M));
         if target.rendezvous.is_empty() {
             cx.push(
                 format!("{path}.rendezvous"),

@@ -4,6 +4,7 @@
 use sead_geom::{Point2, Threat, ThreatSpec};
 
 use super::checker::Checker;
+use super::limits::check_threat_numbers;
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
 
@@ -19,6 +20,9 @@ pub(super) fn check_threats(s: &Scenario, cx: &mut Checker<'_>) -> Vec<Option<Th
 /// Builds one threat spec; sead-geom checks every number (finite, positive, sigma > 1, a
 /// convex polygon) and names the field at fault, which becomes the problem's path.
 fn check_threat(cx: &mut Checker<'_>, i: usize, spec: &ThreatSpec) -> Option<Threat> {
+    if !check_threat_numbers(cx, i, spec) {
+        return None;
+    }
     match Threat::from_spec(spec) {
         Ok(t) => Some(t),
         Err(error) => {

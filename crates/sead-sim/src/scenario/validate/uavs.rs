@@ -8,6 +8,7 @@ use sead_geom::{Pose2, Threat};
 
 use super::ValidArea;
 use super::checker::Checker;
+use super::limits::{SAFETY_RADIUS_M, SPEED_MPS, TURN_RATE_RADPS};
 use super::threats::check_outside_threats;
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
@@ -27,8 +28,10 @@ impl<'s> UavIds<'s> {
         let mut first_index = HashMap::new();
         let mut known: Vec<&str> = Vec::with_capacity(s.uavs.len());
         for (i, u) in s.uavs.iter().enumerate() {
-            first_index.entry(u.uav_id.as_str()).or_insert(i);
-            if !known.contains(&u.uav_id.as_str()) {
+            if let std::collections::hash_map::Entry::Vacant(e) =
+                first_index.entry(u.uav_id.as_str())
+            {
+                e.insert(i);
                 known.push(&u.uav_id);
             }
         }
@@ -118,13 +121,15 @@ pub(super) fn check_uavs(
             u.start.heading_rad,
         );
         let speed = check_speed_range(cx, &path, u.speed_range_mps);
-        let turn_rate_radps = cx.positive(
-            format!("{path}.turn_rate_radps"),
-            u.turn_rate_radps,
-            "rad/s",
-        );
+        let turn_rate_path = format!("{path}.turn_rate_radps");
+        let turn_rate_radps = cx
+            .positive(turn_rate_path.clone(), u.turn_rate_radps, "rad/s")
+            .filter(|&w| cx.within(turn_rate_path, w, &TURN_RATE_RADPS));
+        let safety_path = format!("{path}.safety_radius_m");
         let safety_radius_m = match u.safety_radius_m {
-            Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
+            Some(r) => cx
+                .non_negative(safety_path.clone(), r, "m")
+                .filter(|&r| cx.within(safety_path, r, &SAFETY_RADIUS_M)),
             None => Some(0.0),
         };
         // Both parts checked as Airframe::new checks them, so it cannot fail here.
@@ -144,8 +149,13 @@ pub(super) fn check_uavs(
 /// The speed range of UAV `path`: both speeds positive, `v_min <= v_max`.
 fn check_speed_range(cx: &mut Checker<'_>, path: &str, range_mps: [f64; 2]) -> Option<SpeedRange> {
     let speed_path = format!("{path}.speed_range_mps");
-    let v_min = cx.positive(format!("{speed_path}[0]"), range_mps[0], "m/s");
-    let v_max = cx.positive(format!("{speed_path}[1]"), range_mps[1], "m/s");
+    let mut speed = |k: usize| {
+        let field = format!("{speed_path}[{k}]");
+        cx.positive(field.clone(), range_mps[k], "m/s")
+            .filter(|&v| cx.within(field, v, &SPEED_MPS))
+    };
+    let v_min = speed(0);
+    let v_max = speed(1);
     match (v_min, v_max) {
         (Some(lo), Some(hi)) if lo <= hi => Some(SpeedRange {
             min_speed_mps: lo,
@@ -170,14 +180,15 @@ fn check_speed_range(cx: &mut Checker<'_>, path: &str, range_mps: [f64; 2]) -> O
 pub(super) fn check_uavs_placed(
     s: &Scenario,
     cx: &mut Checker<'_>,
-    area: Option<ValidArea>,
+    ids: &UavIds<'_>,
+    placement: (Option<ValidArea>, &[Option<Threat>]),
     drafts: &[UavDraft],
-    threats: &[Option<Threat>],
 ) {
+    let (area, threats) = placement;
     for (i, (u, draft)) in s.uavs.iter().zip(drafts).enumerate() {
         // A repeated id is reported as a duplicate; its rendezvous point belongs to the
         // first UAV of that id, so "unassigned" would be a follow-on error.
-        let repeated = s.uavs[..i].iter().any(|o| o.uav_id == u.uav_id);
+        let repeated = ids.index_of(&u.uav_id).is_some_and(|first| first < i);
         if draft.assignment.is_none() && !repeated {
             cx.push(
                 format!("uavs[{i}].uav_id"),
