@@ -280,3 +280,41 @@ mod cli {
         );
     }
 }
+
+/// The edges of the airframe and offset limits: the slowest, tightest-turning UAV and the
+/// fastest, widest-turning one, each arriving a day late. Before the limits, a turn rate of
+/// 1e300 rad/s or an offset of 1e12 s ended in an internal path-continuity error; inside
+/// them every plan verifies (or fails with a typed planning error, never an internal one).
+#[test]
+fn the_edges_of_the_limits_plan_and_verify() {
+    for (speeds, turn_rate) in [
+        ("(1.0, 1.0)", "10.0"),
+        ("(1000.0, 1000.0)", "0.001"),
+        ("(1.0, 1000.0)", "10.0"),
+    ] {
+        let text = small(
+            "Offsets(offsets_s: {\"U2\": 86400.0})",
+            "(population: 10, iterations: 10)",
+        )
+        .replacen(
+            "speed_range_mps: (50.0, 70.0), turn_rate_radps: 0.1)",
+            &format!("speed_range_mps: {speeds}, turn_rate_radps: {turn_rate})"),
+            2,
+        );
+        let scenario = parse_str(&text, "t.ron").unwrap();
+        match plan_run(&scenario, "t.ron", &RunOptions::default()) {
+            Ok(run) => assert!(run.plan.verified(), "{speeds} {turn_rate}:\n{}", run.plan),
+            Err(RunError::Pipeline(e)) => {
+                let mut text = e.to_string();
+                let mut source = std::error::Error::source(&e);
+                while let Some(s) = source {
+                    text.push_str(&format!(": {s}"));
+                    source = s.source();
+                }
+                assert!(!text.contains("continu"), "{speeds} {turn_rate}: {text}");
+                eprintln!("{speeds} {turn_rate}: {text}");
+            }
+            Err(e) => panic!("{speeds} {turn_rate}: {e}"),
+        }
+    }
+}
