@@ -92,7 +92,7 @@ pub const AXIS_RATIO: RealLimit = RealLimit {
 /// Headings and azimuths in degrees: two turns either way. Write an equivalent angle
 /// instead of a larger one (a heading of 1e16 degrees has no exact meaning in f64 radians).
 pub const ANGLE_DEG: RealLimit = RealLimit {
-    field: "every `*_deg` heading",
+    field: "every `*_deg` heading or azimuth",
     min: -720.0,
     max: 720.0,
     unit: "deg",
@@ -355,7 +355,7 @@ pub(super) fn check_threat_numbers(cx: &mut Checker<'_>, i: usize, spec: &Threat
         } => {
             let c = cx.coordinates_within(&format!("{path}.center_m"), *center_m);
             let s = cx.within(format!("{path}.side_m"), *side_m, &SIZE_M);
-            c & s & cx.within(format!("{path}.azimuth_rad"), *azimuth_rad, &ANGLE_RAD)
+            c & s & azimuth_within(cx, &path, *azimuth_rad)
         }
         ThreatSpec::Ellipse {
             center_m,
@@ -368,7 +368,7 @@ pub(super) fn check_threat_numbers(cx: &mut Checker<'_>, i: usize, spec: &Threat
             // sigma <= 1 has sead-geom's own message.
             let ratio = *axis_ratio <= 1.0
                 || cx.within(format!("{path}.axis_ratio"), *axis_ratio, &AXIS_RATIO);
-            c & r & ratio & cx.within(format!("{path}.azimuth_rad"), *azimuth_rad, &ANGLE_RAD)
+            c & r & ratio & azimuth_within(cx, &path, *azimuth_rad)
         }
         ThreatSpec::Polygon { vertices_m } => {
             let mut ok = true;
@@ -378,6 +378,27 @@ pub(super) fn check_threat_numbers(cx: &mut Checker<'_>, i: usize, spec: &Threat
             ok
         }
     }
+}
+
+/// A threat's azimuth (read as radians) within two turns; reported in the unit the file
+/// wrote it in (`azimuth_deg` is converted to radians when read).
+fn azimuth_within(cx: &mut Checker<'_>, threat_path: &str, azimuth_rad: f64) -> bool {
+    let deg_path = format!("{threat_path}.azimuth_deg");
+    let written_in_degrees = cx.spans.is_some_and(|s| s.get(&deg_path).is_some());
+    // A relative tolerance: 720 degrees converted to radians may round just past 4 pi.
+    let bound = ANGLE_RAD.max * (1.0 + 1e-12);
+    if !azimuth_rad.is_finite() || azimuth_rad.abs() <= bound {
+        return true;
+    }
+    if written_in_degrees {
+        cx.push(deg_path, ANGLE_DEG.problem(azimuth_rad.to_degrees()));
+    } else {
+        cx.push(
+            format!("{threat_path}.azimuth_rad"),
+            ANGLE_RAD.problem(azimuth_rad),
+        );
+    }
+    false
 }
 
 /// The planner settings in range (after the minimum checks of the planner step).
