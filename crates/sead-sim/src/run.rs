@@ -26,7 +26,7 @@ use sead_ppg::PlannerKind;
 use crate::ValidationErrors;
 use crate::error::{Problem, ProblemKind};
 use crate::map::map_svg;
-use crate::outputs::{OutputFile, charts, data_files};
+use crate::outputs::{OutputFile, charts, data_files, geodetic_exports};
 use crate::pipeline::{
     MissionPlan, PipelineError, PipelineOptions, Progress, plan_mission_observed,
 };
@@ -139,6 +139,7 @@ impl PlanRun {
     pub fn output_files(&self) -> Result<Vec<OutputFile>, ValidationErrors> {
         let mut files = data_files(&self.report, &self.timings, &self.flights);
         files.extend(pictures(&self.report)?);
+        files.extend(geodetic_exports(&self.report)?);
         Ok(files)
     }
 }

@@ -60,3 +60,15 @@ pub(super) fn check_origin(s: &Scenario, cx: &mut Checker<'_>) {
         cx.within("origin.alt_m".into(), alt_m, &ALTITUDE_M);
     }
 }
+
+/// Checks the scenario's default cruise altitude, when given: positive.
+pub(super) fn check_default_altitude(s: &Scenario, cx: &mut Checker<'_>) {
+    if let Some(altitude_m) = s.default_altitude_m {
+        if cx
+            .positive("default_altitude_m".into(), altitude_m, "m")
+            .is_some()
+        {
+            cx.within("default_altitude_m".into(), altitude_m, &ALTITUDE_M);
+        }
+    }
+}

@@ -111,9 +111,9 @@ pub const ARRIVAL_OFFSET_S: RealLimit = RealLimit {
     max: 86_400.0,
     unit: "s",
 };
-/// The origin's altitude.
+/// The origin's altitude and the UAVs' flight altitudes (which must also be positive).
 pub const ALTITUDE_M: RealLimit = RealLimit {
-    field: "origin.alt_m",
+    field: "origin.alt_m, default_altitude_m, uavs[].altitude_m",
     min: -1000.0,
     max: 100_000.0,
     unit: "m",

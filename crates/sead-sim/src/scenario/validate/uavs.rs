@@ -7,8 +7,8 @@ use sead_dubins::Airframe;
 use sead_geom::{Pose2, Threat};
 
 use super::ValidArea;
-use super::checker::Checker;
-use super::limits::{SAFETY_RADIUS_M, SPEED_MPS, TURN_RATE_RADPS};
+use super::checker::{Checker, HeadingFields};
+use super::limits::{ALTITUDE_M, SAFETY_RADIUS_M, SPEED_MPS, TURN_RATE_RADPS};
 use super::threats::check_outside_threats;
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
@@ -117,9 +117,21 @@ pub(super) fn check_uavs(
         let heading = cx.heading(
             &format!("{path}.start"),
             "heading",
-            u.start.heading_deg,
-            u.start.heading_rad,
+            HeadingFields {
+                deg: u.start.heading_deg,
+                rad: u.start.heading_rad,
+                compass_deg: u.start.heading_compass_deg,
+            },
         );
+        if let Some(altitude_m) = u.altitude_m {
+            let altitude_path = format!("{path}.altitude_m");
+            if cx
+                .positive(altitude_path.clone(), altitude_m, "m")
+                .is_some()
+            {
+                cx.within(altitude_path, altitude_m, &ALTITUDE_M);
+            }
+        }
         let speed = check_speed_range(cx, &path, u.speed_range_mps);
         let turn_rate_path = format!("{path}.turn_rate_radps");
         let turn_rate_radps = cx
