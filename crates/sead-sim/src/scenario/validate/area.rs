@@ -63,12 +63,11 @@ pub(super) fn check_origin(s: &Scenario, cx: &mut Checker<'_>) {
 
 /// Checks the scenario's default cruise altitude, when given: positive.
 pub(super) fn check_default_altitude(s: &Scenario, cx: &mut Checker<'_>) {
-    if let Some(altitude_m) = s.default_altitude_m {
-        if cx
+    if let Some(altitude_m) = s.default_altitude_m
+        && cx
             .positive("default_altitude_m".into(), altitude_m, "m")
             .is_some()
-        {
-            cx.within("default_altitude_m".into(), altitude_m, &ALTITUDE_M);
-        }
+    {
+        cx.within("default_altitude_m".into(), altitude_m, &ALTITUDE_M);
     }
 }
