@@ -67,9 +67,9 @@ pub const TURN_RATE_RADPS: RealLimit = RealLimit {
     max: 10.0,
     unit: "rad/s",
 };
-/// `safety_radius_m`: up to 100 km.
+/// Safety radii (scenario default and per UAV) and the separation: up to 100 km.
 pub const SAFETY_RADIUS_M: RealLimit = RealLimit {
-    field: "uavs[].safety_radius_m",
+    field: "safety_radius_m, uavs[].safety_radius_m, separation_m",
     min: 0.0,
     max: 1.0e5,
     unit: "m",
