@@ -4,6 +4,7 @@
 #![allow(clippy::print_stdout)]
 
 mod ci;
+mod fuzz;
 mod golden;
 mod loaders;
 #[cfg(test)]
@@ -32,6 +33,8 @@ struct Cli {
 enum Task {
     /// Run what CI runs: fmt check, clippy, all tests (doc and property tests included), examples.
     Ci(ci::Args),
+    /// Run the seeded mutation fuzzer over the fixtures (`--minutes N`); findings go to target/fuzz-findings/.
+    Fuzz(fuzz::Args),
     /// Compare `sead plan` and the paper reproductions with fixtures/golden/ (`--bless` rewrites them).
     Golden(golden::Args),
     /// Load sead's exports (.plan, QGC WPL, GeoJSON, KML) with pymavlink, MAVSDK, geojson, fastkml.
@@ -51,6 +54,7 @@ enum Task {
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
         Task::Ci(args) => ci::run(args),
+        Task::Fuzz(args) => fuzz::run(args),
         Task::Golden(args) => golden::run(args),
         Task::Loaders(args) => loaders::run_task(args),
         Task::ReproduceTable2(args) => reproduce_table2::run(args),

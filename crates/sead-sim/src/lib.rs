@@ -41,6 +41,7 @@ pub mod draw;
 pub mod error;
 pub mod export;
 pub mod feasibility;
+pub mod fuzz;
 pub mod map;
 pub mod outputs;
 pub mod pipeline;

@@ -14,7 +14,9 @@ mod feasibility;
 mod cli;
 mod fixtures;
 mod format;
+mod fuzz;
 mod invalid;
+mod limits;
 #[cfg(feature = "cli")]
 mod outputs;
 mod pipeline;

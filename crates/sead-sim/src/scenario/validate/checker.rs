@@ -3,6 +3,7 @@
 use sead_geom::Point2;
 
 use super::ValidArea;
+use super::limits::{ANGLE_DEG, ANGLE_RAD};
 use crate::error::{Problem, ProblemKind};
 use crate::scenario::SpanIndex;
 use crate::scenario::spans::join_field;
@@ -129,7 +130,16 @@ impl Checker<'_> {
             );
             return None;
         }
-        let value = self.finite(join_field(path, &format!("{name}_{unit}")), value)?;
+        let field = join_field(path, &format!("{name}_{unit}"));
+        let value = self.finite(field.clone(), value)?;
+        let limit = if unit == "rad" {
+            &ANGLE_RAD
+        } else {
+            &ANGLE_DEG
+        };
+        if !self.within(field, value, limit) {
+            return None;
+        }
         Some(match unit {
             "deg" => value.to_radians(),
             "rad" => value,

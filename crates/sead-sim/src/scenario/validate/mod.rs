@@ -14,6 +14,7 @@
 mod area;
 mod assemble;
 mod checker;
+pub mod limits;
 mod planner;
 mod safety;
 mod targets;
@@ -69,6 +70,9 @@ impl Scenario {
 
 /// Runs every step; `None` when a problem was found.
 fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
+    if !limits::check_list_lengths(s, cx) {
+        return None;
+    }
     let area = area::check_area(s, cx);
     area::check_origin(s, cx);
     area::check_default_altitude(s, cx);
@@ -82,7 +86,7 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
         threats: &threats,
     };
     let targets = targets::check_targets(s, cx, &context, &mut uavs);
-    uavs::check_uavs_placed(s, cx, area, &uavs, &threats);
+    uavs::check_uavs_placed(s, cx, &ids, (area, &threats), &uavs);
     planner::check_planner(s, cx);
     let arrival_offsets_s = planner::check_arrival(s, cx, &ids);
     safety::check_rendezvous_spacing(s, cx, &uavs, &arrival_offsets_s, separation_m);

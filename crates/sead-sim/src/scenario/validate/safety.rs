@@ -17,11 +17,18 @@ pub(super) fn default_safety_radius_m(s: &Scenario) -> f64 {
 /// Checks `separation_m` and `safety_radius_m` (finite, >= 0); the separation, or `None`
 /// when it has a problem.
 pub(super) fn check_margins(s: &Scenario, cx: &mut Checker<'_>) -> Option<f64> {
-    if let Some(r) = s.safety_radius_m {
-        cx.non_negative("safety_radius_m".to_owned(), r, "m");
+    let limit = &super::limits::SAFETY_RADIUS_M;
+    if let Some(r) = s.safety_radius_m
+        && cx
+            .non_negative("safety_radius_m".to_owned(), r, "m")
+            .is_some()
+    {
+        cx.within("safety_radius_m".to_owned(), r, limit);
     }
     match s.separation_m {
-        Some(d) => cx.non_negative("separation_m".to_owned(), d, "m"),
+        Some(d) => cx
+            .non_negative("separation_m".to_owned(), d, "m")
+            .filter(|&d| cx.within("separation_m".to_owned(), d, limit)),
         None => Some(DEFAULT_SEPARATION_M),
     }
 }
