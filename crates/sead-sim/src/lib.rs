@@ -16,6 +16,8 @@
 //!   `report.json` and its schema; [`outputs`], [`trajectory`], [`chart`] and [`map`]: the
 //!   files of the output directory (summary, trajectory, charts and map as SVG with
 //!   vector-drawn labels).
+//! - [`study`]: Monte-Carlo studies (`sead generate`, `sead batch`, `sead merge`): random
+//!   scenarios, sharded resumable batches of runs, merged result tables.
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -45,6 +47,7 @@ pub mod pipeline;
 pub mod report;
 pub mod run;
 pub mod scenario;
+pub mod study;
 pub mod summary;
 pub mod trajectory;
 

@@ -70,6 +70,14 @@ enum Command {
         /// The scenario file (RON or JSON); omit for the embedded paper scenario.
         file: Option<PathBuf>,
     },
+    /// Write random valid scenarios for a study (mixed shapes and fleets, controllable
+    /// crowding).
+    Generate(cli::study::GenerateArgs),
+    /// Run every (scenario, seed, planner) triple of this process's shard of a study and
+    /// append one JSON line per run (resumable; see docs/scaling.md).
+    Batch(cli::study::BatchArgs),
+    /// Check that every shard of a study is complete and write its tables and box plots.
+    Merge(cli::study::MergeArgs),
 }
 
 /// The arguments of `sead plan`.

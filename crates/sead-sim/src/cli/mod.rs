@@ -2,6 +2,7 @@
 //! codes, logging, and each subcommand.
 
 mod plan;
+pub mod study;
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -73,6 +74,9 @@ pub fn run(command: Command, quiet: bool) -> ExitCode {
         Command::Plan(args) => plan::plan(&args, quiet),
         Command::Render { report, out } => render(&report, out.as_deref(), quiet),
         Command::Bounds { file } => bounds(file.as_deref()),
+        Command::Generate(args) => study::generate(&args, quiet),
+        Command::Batch(args) => study::batch(&args, quiet),
+        Command::Merge(args) => study::merge(&args, quiet),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
