@@ -17,6 +17,7 @@ mod pipeline;
 mod props;
 mod raster;
 mod report;
+mod study;
 
 use std::path::PathBuf;
 
