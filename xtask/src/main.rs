@@ -13,6 +13,7 @@ mod reproduce_table3;
 mod reproduce_table8;
 #[cfg(test)]
 mod size_checks;
+mod slurm;
 mod swarm_report;
 
 use clap::{Parser, Subcommand};
@@ -43,6 +44,9 @@ enum Task {
     ReproduceTable8(reproduce_table8::Args),
     /// Compare the swarm methods on the standard test functions.
     SwarmReport(swarm_report::Args),
+    /// Run the study of docs/scaling.md plainly, under GNU parallel, as a Kubernetes indexed
+    /// Job and as a Slurm array on a one-node cluster; check they give the same tables.
+    Slurm(slurm::Args),
 }
 
 fn main() -> anyhow::Result<()> {
@@ -54,5 +58,6 @@ fn main() -> anyhow::Result<()> {
         Task::ReproduceManeuvers(args) => reproduce_maneuvers::run(args),
         Task::ReproduceTable8(args) => reproduce_table8::run(args),
         Task::SwarmReport(args) => swarm_report::run(args),
+        Task::Slurm(args) => slurm::run(args),
     }
 }
