@@ -612,3 +612,44 @@ impl Drop for Cluster {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The study's arguments, from `sead batch` to the first option that only says how to
+    /// run (threads, shard, output).
+    fn study_arguments(block: &str) -> String {
+        let joined = block.replace("\\\n", " ");
+        let line = joined
+            .lines()
+            .map(str::trim)
+            .find_map(|l| l.split_once("sead batch").map(|(_, rest)| rest))
+            .unwrap_or_default();
+        line.split(" --threads")
+            .next()
+            .unwrap_or_default()
+            .split(" --out")
+            .next()
+            .unwrap_or_default()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    #[test]
+    fn every_way_in_the_docs_runs_the_same_study() {
+        let blocks = doc_blocks().unwrap();
+        let plain = study_arguments(&blocks["sead-plain"]);
+        assert!(plain.contains("--seeds"), "{plain}");
+        for name in ["sead-parallel", "sead-slurm", "sead-k8s"] {
+            assert_eq!(study_arguments(&blocks[name]), plain, "{name}");
+        }
+        let slurm = &blocks["sead-slurm"];
+        assert!(slurm.starts_with("#!/bin/bash\n") && slurm.contains("#SBATCH --array=0-2"));
+        assert!(
+            blocks["sead-parallel"].contains("--shard {}/3")
+                && blocks["sead-parallel"].contains("::: 0 1 2")
+        );
+    }
+}
