@@ -1,6 +1,7 @@
 //! The commands of the `sead` binary: reading scenarios with readable errors, the exit
 //! codes, logging, and each subcommand.
 
+pub mod export;
 mod plan;
 pub mod study;
 
@@ -118,6 +119,11 @@ pub fn run(command: Command, quiet: bool) -> ExitCode {
         Command::Generate(args) => study::generate(&args, quiet),
         Command::Batch(args) => study::batch(&args, quiet),
         Command::Merge(args) => study::merge(&args, quiet),
+        Command::Export {
+            report,
+            format,
+            out,
+        } => export::export(&report, &format, out.as_deref(), quiet),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
