@@ -234,6 +234,7 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
             position_m: goal,
             attack_heading_deg: Some(wrap_deg(attack_heading_deg)),
             attack_heading_rad: None,
+            attack_heading_compass_deg: None,
         });
         keep_out.push(KeepOut {
             centre: goal,
@@ -269,10 +270,12 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
                 position_m: start,
                 heading_deg: Some(wrap_deg(heading_deg)),
                 heading_rad: None,
+                heading_compass_deg: None,
             },
             speed_range_mps,
             turn_rate_radps,
             safety_radius_m,
+            altitude_m: None,
         });
     }
     let targets = target_positions
@@ -302,6 +305,7 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
             max_m: [side, side],
         },
         origin: None,
+        default_altitude_m: None,
         uavs,
         targets,
         threats,
