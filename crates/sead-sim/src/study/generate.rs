@@ -306,6 +306,8 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
         },
         origin: None,
         default_altitude_m: None,
+        separation_m: None,
+        safety_radius_m: None,
         uavs,
         targets,
         threats,

@@ -373,13 +373,7 @@ pub fn execute_run(list: &RunList, spec: RunSpec) -> RunRecord {
         Ok(valid) => match plan_mission(&valid, &options) {
             Ok(plan) => fill_planned(&mut record, &plan),
             Err(e) => {
-                record.status = match e {
-                    PipelineError::NoPath { .. }
-                    | PipelineError::SmoothedPathEntersThreat { .. }
-                    | PipelineError::Path { .. } => RunStatus::NoPath,
-                    PipelineError::Rendezvous(_) => RunStatus::RendezvousFailed,
-                    _ => RunStatus::Error,
-                };
+                record.status = status_of(&e);
                 record.message = Some(error_chain(&e));
             }
         },
@@ -415,7 +409,16 @@ fn fill_planned(record: &mut RunRecord, plan: &MissionPlan) {
         .as_ref()
         .and_then(|c| finite(c.0));
     record.evaluations = plan.paths.iter().map(|p| p.stats.evaluations).sum();
-    if plan.verified() {
+    if let Some(first) = plan.failures.first() {
+        // Partial result: the other UAVs were planned; the run is a failure of the first.
+        record.status = status_of(&first.error);
+        let failed: Vec<String> = plan
+            .failures
+            .iter()
+            .map(|f| format!("{}: {}", f.uav_id, error_chain(&f.error)))
+            .collect();
+        record.message = Some(failed.join("; "));
+    } else if plan.verified() {
         record.status = RunStatus::Planned;
     } else {
         record.status = RunStatus::VerificationFailed;
@@ -433,9 +436,26 @@ fn fill_planned(record: &mut RunRecord, plan: &MissionPlan) {
             .map(|f| f.samples_in_threat)
             .sum();
         record.message = Some(format!(
-            "verification failed for UAVs [{}]; {inside} simulated samples inside a threat",
-            failed.join(", ")
+            "verification failed for UAVs [{}]; {inside} simulated samples inside a threat; \
+             separation {}",
+            failed.join(", "),
+            if plan.separation.held() {
+                "held"
+            } else {
+                "not held"
+            }
         ));
+    }
+}
+
+/// The status of a run that failed with `e`.
+fn status_of(e: &PipelineError) -> RunStatus {
+    match e {
+        PipelineError::NoPath { .. }
+        | PipelineError::SmoothedPathEntersThreat { .. }
+        | PipelineError::Path { .. } => RunStatus::NoPath,
+        PipelineError::Rendezvous(_) => RunStatus::RendezvousFailed,
+        _ => RunStatus::Error,
     }
 }
 
