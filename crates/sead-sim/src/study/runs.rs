@@ -455,6 +455,10 @@ fn status_of(e: &PipelineError) -> RunStatus {
         | PipelineError::SmoothedPathEntersThreat { .. }
         | PipelineError::Path { .. } => RunStatus::NoPath,
         PipelineError::Rendezvous(_) => RunStatus::RendezvousFailed,
+        // Every UAV failed: the run's status is the first UAV's.
+        PipelineError::NoUavPlanned { failures } => failures
+            .first()
+            .map_or(RunStatus::Error, |f| status_of(&f.error)),
         _ => RunStatus::Error,
     }
 }
