@@ -4,6 +4,7 @@
 pub mod export;
 mod plan;
 mod snippet;
+pub mod study;
 
 use snippet::Excerpt;
 
@@ -120,6 +121,9 @@ pub fn run(command: Command, quiet: bool) -> ExitCode {
         Command::Plan(args) => plan::plan(&args, quiet),
         Command::Render { report, out } => render(&report, out.as_deref(), quiet),
         Command::Bounds { file } => bounds(file.as_deref()),
+        Command::Generate(args) => study::generate(&args, quiet),
+        Command::Batch(args) => study::batch(&args, quiet),
+        Command::Merge(args) => study::merge(&args, quiet),
         Command::Export {
             report,
             format,

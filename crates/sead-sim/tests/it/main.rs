@@ -26,6 +26,7 @@ mod report;
 #[cfg(feature = "cli")]
 mod safety;
 mod separation;
+mod study;
 
 use std::path::PathBuf;
 
