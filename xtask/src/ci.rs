@@ -43,6 +43,7 @@ pub fn run(_args: Args) -> anyhow::Result<()> {
     // Refactors keep behaviour: the user-visible outputs are held byte for byte.
     println!("\n==> golden outputs");
     crate::golden::run(crate::golden::Args { bless: false })?;
+    crate::browser::run(crate::browser::Args {})?;
     println!("\nci: all steps passed");
     Ok(())
 }

@@ -56,7 +56,7 @@ fn stdout_in(dir: &Path, program: &Path, args: &[&str]) -> anyhow::Result<String
 }
 
 /// Builds the `sead` binary in the profile this xtask runs in and returns its path.
-fn sead_binary() -> anyhow::Result<PathBuf> {
+pub(crate) fn sead_binary() -> anyhow::Result<PathBuf> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_owned());
     let mut args = vec!["build", "--quiet", "-p", "sead-sim", "--bin", "sead"];
     if !cfg!(debug_assertions) {

@@ -3,6 +3,7 @@
 //! One module per task; each exposes `Args` (clap) and `run`.
 #![allow(clippy::print_stdout)]
 
+mod browser;
 mod ci;
 mod golden;
 #[cfg(test)]
@@ -29,6 +30,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
+    /// Test viewer.html in headless Chromium (installs chromium and chromium-driver if missing).
+    Browser(browser::Args),
     /// Run what CI runs: fmt check, clippy, all tests (doc and property tests included), examples.
     Ci(ci::Args),
     /// Compare `sead plan` and the paper reproductions with fixtures/golden/ (`--bless` rewrites them).
@@ -47,6 +50,7 @@ enum Task {
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
+        Task::Browser(args) => browser::run(args),
         Task::Ci(args) => ci::run(args),
         Task::Golden(args) => golden::run(args),
         Task::ReproduceTable2(args) => reproduce_table2::run(args),

@@ -15,7 +15,8 @@
 //! - [`run`]: one `sead plan` run (overrides, pipeline, report); [`report`]: the versioned
 //!   `report.json` and its schema; [`outputs`], [`trajectory`], [`chart`] and [`map`]: the
 //!   files of the output directory (summary, trajectory, charts and map as SVG with
-//!   vector-drawn labels).
+//!   vector-drawn labels); [`viewer`]: `viewer.html`, the self-contained page that plays the
+//!   mission in a browser.
 //!
 //! This crate may depend on every other sead crate; none of them may depend on it. It is the
 //! only library crate that touches files. Units inside are metres, seconds and radians,
@@ -47,6 +48,7 @@ pub mod run;
 pub mod scenario;
 pub mod summary;
 pub mod trajectory;
+pub mod viewer;
 
 pub use error::{Problem, ProblemKind, ScenarioError, ValidationErrors};
 

@@ -141,7 +141,8 @@ impl PlanRun {
     }
 }
 
-/// Every picture of a report (what `sead render` draws), from the report alone.
+/// Every picture of a report (what `sead render` draws: `map.svg`, the charts and
+/// `viewer.html`), from the report alone.
 ///
 /// # Errors
 /// The report's scenario is invalid (a report edited by hand, or from another version).
@@ -152,6 +153,7 @@ pub fn pictures(report: &Report) -> Result<Vec<OutputFile>, ValidationErrors> {
         contents: map_svg(report, &scenario),
     }];
     files.extend(charts(report));
+    files.push(crate::viewer::viewer_file(report));
     Ok(files)
 }
 

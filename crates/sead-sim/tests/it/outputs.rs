@@ -58,7 +58,7 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-const FILES: [&str; 10] = [
+const FILES: [&str; 11] = [
     "report.json",
     "timings.json",
     "trajectory.csv",
@@ -69,6 +69,7 @@ const FILES: [&str; 10] = [
     "dpl.svg",
     "eta-error.svg",
     "convergence.svg",
+    "viewer.html",
 ];
 
 const PICTURES: [&str; 6] = [
@@ -90,7 +91,7 @@ fn plan_writes_every_output_and_render_redraws_the_same_pictures() {
     let out = small_plan(&dir, &[], None);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
-    assert!(stdout.contains("Wrote 10 files to"), "{stdout}");
+    assert!(stdout.contains("Wrote 11 files to"), "{stdout}");
     for name in FILES {
         assert!(dir.join(name).is_file(), "{name} missing");
     }
@@ -112,7 +113,7 @@ fn plan_writes_every_output_and_render_redraws_the_same_pictures() {
         again.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    for name in PICTURES {
+    for name in PICTURES.iter().chain(&["viewer.html"]) {
         assert!(
             read(&dir, name) == read(&again, name),
             "render changed {name}"
