@@ -420,13 +420,13 @@
     const t0 = performance.now();
     const ctx = context(layers.markers);
     drawHighlight(ctx);
-    const rect = mapEl.getBoundingClientRect();
     ctx.font = "bold 11px sans-serif";
     const labels = flights.length <= 16;
     for (const f of flights) {
       const p = poseAt(f, state.time);
       const x = sx(p.x_m), y = sy(p.y_m);
-      state.markers.set(f.uav.uav_id, { x: rect.left + x, y: rect.top + y });
+      // Map pixels: the page may scroll between this frame and a hover.
+      state.markers.set(f.uav.uav_id, { x: x, y: y });
       const picked = (state.selected && state.selected.id === f.uav.uav_id) ||
         (state.hover && state.hover.id === f.uav.uav_id);
       const size = (picked ? 12 : 9) * (labels ? 1 : 0.75);
@@ -501,12 +501,13 @@
     const t0 = performance.now();
     const rect = mapEl.getBoundingClientRect();
     let best = null, bestD = 12 * 12;
+    const px = clientX - rect.left, py = clientY - rect.top;
     for (const [id, m] of state.markers) {
-      const d = (m.x - clientX) ** 2 + (m.y - clientY) ** 2;
+      const d = (m.x - px) ** 2 + (m.y - py) ** 2;
       if (d <= bestD) { bestD = d; best = { kind: "uav", id: id }; }
     }
     if (!best) {
-      const x = wx(clientX - rect.left), y = wy(clientY - rect.top);
+      const x = wx(px), y = wy(py);
       for (let i = threats.length - 1; i >= 0; i--) {
         if (threatContains(threats[i], x, y)) { best = { kind: "threat", id: i }; break; }
       }
@@ -761,7 +762,12 @@
     time: function () { return state.time; },
     setTime: setTime,
     positionAt: function (id, t) { const f = flightById.get(id); return f ? poseAt(f, t) : null; },
-    markerScreenPosition: function (id) { return state.markers.get(id) || null; },
+    markerScreenPosition: function (id) {
+      const m = state.markers.get(id);
+      if (!m) return null;
+      const rect = mapEl.getBoundingClientRect();
+      return { x: rect.left + m.x, y: rect.top + m.y };
+    },
     transform: function () {
       const rect = mapEl.getBoundingClientRect();
       return { px_per_m: view.pxPerM, offset_x: rect.left + view.ox, offset_y: rect.top + view.oy };
