@@ -71,7 +71,8 @@ fn names_cannot_end_the_script_block() {
     assert_eq!(embedded.uavs[0].uav_id, format!("U1{evil}"));
     // The title is escaped text, and the placeholder in the name was not expanded.
     assert!(html.contains("<title>&lt;/script&gt;&lt;script&gt;alert(1)&lt;/script&gt;&lt;!-- {{report_json}} &amp; \u{2028}: sead mission viewer</title>"));
-    assert_eq!(html.matches("\"format_version\":1").count(), 1);
+    let version = format!("\"format_version\":{}", crate::report::FORMAT_VERSION);
+    assert_eq!(html.matches(&version).count(), 1);
 }
 
 #[test]
