@@ -45,6 +45,7 @@ pub fn run(_args: Args) -> anyhow::Result<()> {
     crate::golden::run(crate::golden::Args { bless: false })?;
     crate::loaders::run_task(crate::loaders::Args {})?;
     crate::slurm::run(crate::slurm::Args::default())?;
+    crate::browser::run(crate::browser::Args {})?;
     println!("\nci: all steps passed");
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! One module per task; each exposes `Args` (clap) and `run`.
 #![allow(clippy::print_stdout)]
 
+mod browser;
 mod ci;
 mod fuzz;
 mod golden;
@@ -32,6 +33,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
+    /// Test viewer.html in headless Chromium (installs chromium and chromium-driver if missing).
+    Browser(browser::Args),
     /// Run what CI runs: fmt check, clippy, all tests (doc and property tests included), examples.
     Ci(ci::Args),
     /// Run the seeded mutation fuzzer over the fixtures (`--minutes N`); findings go to target/fuzz-findings/.
@@ -57,6 +60,7 @@ enum Task {
 
 fn main() -> anyhow::Result<()> {
     match Cli::parse().task {
+        Task::Browser(args) => browser::run(args),
         Task::Ci(args) => ci::run(args),
         Task::Fuzz(args) => fuzz::run(args),
         Task::Golden(args) => golden::run(args),

@@ -15,7 +15,8 @@
 //! - [`run`]: one `sead plan` run (overrides, pipeline, report); [`report`]: the versioned
 //!   `report.json` and its schema; [`outputs`], [`trajectory`], [`chart`] and [`map`]: the
 //!   files of the output directory (summary, trajectory, charts and map as SVG with
-//!   vector-drawn labels).
+//!   vector-drawn labels); [`viewer`]: `viewer.html`, the self-contained page that plays the
+//!   mission in a browser.
 //! - [`study`]: Monte-Carlo studies (`sead generate`, `sead batch`, `sead merge`): random
 //!   scenarios, sharded resumable batches of runs, merged result tables.
 //!
@@ -53,6 +54,7 @@ pub mod scenario;
 pub mod study;
 pub mod summary;
 pub mod trajectory;
+pub mod viewer;
 
 pub use error::{Problem, ProblemKind, ScenarioError, ValidationErrors};
 
