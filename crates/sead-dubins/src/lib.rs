@@ -66,5 +66,5 @@ pub use airframe::{Airframe, AirframeError};
 pub use chain::DubinsChain;
 pub use error::DubinsError;
 pub use heading::{Bisector, HeadingRule, PointAtNext};
-pub use path::{DubinsPath, Primitives};
+pub use path::{DirectedPose, DubinsPath, Primitives};
 pub use word::{SegmentKind, Word};

@@ -36,6 +36,31 @@ pub struct DubinsPath {
     lengths_m: [f64; 3],
 }
 
+/// A pose with its unit heading `(cos, sin)` computed once, for
+/// [`DubinsPath::shortest_directed`] along a chain of poses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DirectedPose {
+    pose: Pose2,
+    dir: Vec2,
+}
+
+impl DirectedPose {
+    /// `pose` and `pose.direction()`.
+    #[inline]
+    pub fn new(pose: Pose2) -> Self {
+        Self {
+            pose,
+            dir: pose.direction(),
+        }
+    }
+
+    /// The pose.
+    #[inline]
+    pub fn pose(&self) -> Pose2 {
+        self.pose
+    }
+}
+
 /// One piece of a path with the pose it starts from.
 #[derive(Clone, Copy, Debug)]
 struct Piece {
@@ -93,14 +118,59 @@ impl DubinsPath {
     /// shortest path.
     pub fn shortest(start: Pose2, goal: Pose2, radius_m: f64) -> Result<Self, DubinsError> {
         let q = Query::new(start, goal, radius_m)?;
-        let (word, _) = q.shortest_fast().ok_or(DubinsError::OutOfRange {
+        Self::shortest_of_query(&q, start, goal, radius_m)
+    }
+
+    /// [`DubinsPath::shortest`] between two [`DirectedPose`]s: the same path bit for bit,
+    /// without recomputing the unit headings (a chain through many poses computes each
+    /// pose's direction once).
+    ///
+    /// # Errors
+    /// As [`DubinsPath::shortest`].
+    ///
+    /// ```
+    /// use sead_dubins::{DirectedPose, DubinsPath};
+    /// use sead_geom::Pose2;
+    /// let (a, b) = (Pose2::new(0.0, 0.0, 0.3), Pose2::new(900.0, 200.0, -1.0));
+    /// let directed = DubinsPath::shortest_directed(&DirectedPose::new(a), &DirectedPose::new(b), 150.0)?;
+    /// assert_eq!(directed, DubinsPath::shortest(a, b, 150.0)?);
+    /// # Ok::<(), sead_dubins::DubinsError>(())
+    /// ```
+    #[inline]
+    pub fn shortest_directed(
+        start: &DirectedPose,
+        goal: &DirectedPose,
+        radius_m: f64,
+    ) -> Result<Self, DubinsError> {
+        check_radius(radius_m)?;
+        if !start.pose.is_finite() {
+            return Err(DubinsError::NotFinite { what: "start" });
+        }
+        if !goal.pose.is_finite() {
+            return Err(DubinsError::NotFinite { what: "goal" });
+        }
+        let q = Query::with_directions(start.pose, start.dir, goal.pose, goal.dir, radius_m)?;
+        Self::shortest_of_query(&q, start.pose, goal.pose, radius_m)
+    }
+
+    /// The shortest path of a validated query (the winner's parameters reused when the
+    /// search computed them).
+    #[inline]
+    fn shortest_of_query(
+        q: &Query,
+        start: Pose2,
+        goal: Pose2,
+        radius_m: f64,
+    ) -> Result<Self, DubinsError> {
+        let out_of_range = || DubinsError::OutOfRange {
             distance_m: start.position.distance(goal.position),
             radius_m,
-        })?;
-        let params = q.solve(word).ok_or(DubinsError::OutOfRange {
-            distance_m: start.position.distance(goal.position),
-            radius_m,
-        })?;
+        };
+        let (word, _, known) = q.shortest_fast_params().ok_or_else(out_of_range)?;
+        let params = match known {
+            Some(p) => p,
+            None => q.solve(word).ok_or_else(out_of_range)?,
+        };
         Ok(Self::from_parts(
             start,
             radius_m,

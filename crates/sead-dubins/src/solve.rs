@@ -152,6 +152,20 @@ impl Query {
         goal: Pose2,
         radius_m: f64,
     ) -> Result<Self, DubinsError> {
+        Self::with_directions(start, start.direction(), goal, goal.direction(), radius_m)
+    }
+
+    /// As [`Query::new_unchecked_finite`] with the unit headings given: `h0` must be
+    /// `start.direction()` and `h1` `goal.direction()` (bit for bit), which lets a chain
+    /// compute each pose's direction once.
+    #[inline]
+    pub fn with_directions(
+        start: Pose2,
+        h0: Vec2,
+        goal: Pose2,
+        h1: Vec2,
+        radius_m: f64,
+    ) -> Result<Self, DubinsError> {
         let r = radius_m;
         let d = goal.position - start.position;
         let scale = d.x.abs() + d.y.abs() + 4.0 * r;
@@ -161,8 +175,6 @@ impl Query {
                 radius_m,
             });
         }
-        let h0 = start.direction();
-        let h1 = goal.direction();
         let n0 = h0.perp() * r;
         let n1 = h1.perp() * r;
         let dth = goal.heading_rad - start.heading_rad;
@@ -281,12 +293,6 @@ impl Query {
         })
     }
 
-    /// The length of `word` in metres, `None` when it has no path.
-    #[inline]
-    pub fn length_m(&self, word: Word) -> Option<f64> {
-        self.solve(word).map(|p| total_m(p.lengths_m(word, self.r)))
-    }
-
     /// The shortest of `words` (the first of equal lengths), with its parameters.
     pub fn shortest_among(&self, words: &[Word]) -> Option<(Word, Params, f64)> {
         let mut best: Option<(Word, Params, f64)> = None;
@@ -383,22 +389,32 @@ impl Query {
     /// word unless two words tie to rounding).
     #[inline]
     pub fn shortest_fast(&self) -> Option<(Word, f64)> {
+        self.shortest_fast_params()
+            .map(|(word, len, _)| (word, len))
+    }
+
+    /// [`Query::shortest_fast`] with the winner's parameters when they were computed on
+    /// the way (LSR, RSL and the CCC words; `None` for LSL and RSR, whose fast length
+    /// needs no parameters): `solve(word)` would return the same values.
+    #[inline]
+    pub fn shortest_fast_params(&self) -> Option<(Word, f64, Option<Params>)> {
         let lsl = self.outer_length_fast(1.0, self.cl0, self.cl1, self.h1);
         let rsr = self.outer_length_fast(-1.0, self.cr0, self.cr1, self.h1);
         let mut best = if rsr < lsl {
-            (Word::RSR, rsr)
+            (Word::RSR, rsr, None)
         } else {
-            (Word::LSL, lsl)
+            (Word::LSL, lsl, None)
         };
         let lb = self.lower_bounds();
         for word in [Word::LSR, Word::RSL, Word::RLR, Word::LRL] {
             if lb[word.index()] > best.1 {
                 continue;
             }
-            if let Some(len) = self.length_m(word)
-                && (len < best.1 || (len == best.1 && word.index() < best.0.index()))
-            {
-                best = (word, len);
+            if let Some(p) = self.solve(word) {
+                let len = total_m(p.lengths_m(word, self.r));
+                if len < best.1 || (len == best.1 && word.index() < best.0.index()) {
+                    best = (word, len, Some(p));
+                }
             }
         }
         Some(best)

@@ -56,6 +56,7 @@
 //! ```
 #![cfg_attr(docsrs, feature(doc_cfg))]
 
+mod broad;
 mod error;
 mod flyable;
 mod kind;

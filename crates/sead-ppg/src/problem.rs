@@ -1,10 +1,12 @@
 //! The penalty objective of SI-PPG as a [`sead_swarm::Problem`] (paper Sec. 4.3).
 
 use rand::Rng;
-use sead_dubins::DubinsPath;
-use sead_geom::{Aabb, BoundingCircle, Point2, Pose2, Primitive, Segment, Threat, ThreatField};
+use sead_dubins::{DirectedPose, DubinsPath};
+use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, ThreatField};
 use sead_swarm::{Problem, SwarmRng};
 use serde::{Deserialize, Serialize};
+
+use crate::broad::CircleIndex;
 
 /// The penalty factor delta of Eqs. (16)-(17), metres: the paper's 1000 in its length unit,
 /// the kilometre (its coordinates, Table 7 and Sec. 3.2, are in km), i.e. 1000 km = 1e6 m.
@@ -79,9 +81,9 @@ pub struct WaypointProblem<'f> {
     objective: PathObjective,
     r_max_m: f64,
     init_attempts: usize,
-    /// [`Threat::bounding_circle`] of every threat, in field order, kept side by side for
-    /// a cache-friendly prefilter that never changes a count.
-    circles: Vec<BoundingCircle>,
+    /// [`sead_geom::Threat::bounding_circle`] of every threat, with a grid for large
+    /// fields: a prefilter that never changes a count.
+    circles: CircleIndex,
 }
 
 /// Candidate points drawn per waypoint in one constructive attempt.
@@ -110,11 +112,7 @@ impl<'f> WaypointProblem<'f> {
             bounds.push([region.min.x, region.max.x]);
             bounds.push([region.min.y, region.max.y]);
         }
-        let circles = field
-            .threats()
-            .iter()
-            .map(Threat::bounding_circle)
-            .collect();
+        let circles = CircleIndex::new(field.threats());
         Self {
             field,
             start,
@@ -214,47 +212,32 @@ impl<'f> WaypointProblem<'f> {
     /// bounding circle misses `p` skipped first (same count).
     #[inline]
     fn count_point_hits(&self, p: Point2) -> usize {
-        let threats = self.field.threats();
-        let mut n = 0;
-        for (threat, circle) in threats.iter().zip(&self.circles) {
-            if circle.contains(p) {
-                n += usize::from(threat.contains(p));
-            }
-        }
-        n
+        self.circles.count_containing(self.field.threats(), p)
     }
 
     /// Threats the segment `a`-`b` enters: [`ThreatField::count_intersecting`], with every
     /// threat whose bounding circle the segment misses skipped first (same count).
     #[inline]
     fn count_segment_hits(&self, a: Point2, b: Point2) -> usize {
-        let seg = Segment::new(a, b);
-        let prim = Primitive::Segment(seg);
-        let threats = self.field.threats();
-        let mut n = 0;
-        for (threat, circle) in threats.iter().zip(&self.circles) {
-            if circle.meets_segment(&seg) {
-                n += usize::from(threat.intersects(&prim));
-            }
-        }
-        n
+        self.circles.count_segment(self.field.threats(), a, b)
     }
 
     /// Dubins chain length and, when `count_hits`, its (piece, threat) intersections.
     fn chain_terms(&self, x: &[f64], count_hits: bool) -> Option<(f64, Option<usize>)> {
         let n = self.waypoint_count;
-        let mut pose = self.start;
+        // Each pose's unit heading is computed once, for the two legs that share it.
+        let mut pose = DirectedPose::new(self.start);
         let mut length_m = 0.0;
         let mut hits = 0usize;
         for i in 1..=n + 1 {
-            let next = if i == n + 1 {
+            let next = DirectedPose::new(if i == n + 1 {
                 self.goal
             } else {
                 let p = self.point(x, i);
                 let ahead = self.point(x, i + 1);
                 Pose2::at(p, (ahead.y - p.y).atan2(ahead.x - p.x))
-            };
-            let leg = DubinsPath::shortest(pose, next, self.r_max_m).ok()?;
+            });
+            let leg = DubinsPath::shortest_directed(&pose, &next, self.r_max_m).ok()?;
             length_m += leg.length_m();
             if count_hits {
                 for prim in leg.primitives_iter() {

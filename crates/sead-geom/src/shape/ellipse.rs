@@ -45,6 +45,12 @@ pub(crate) struct Ellipse {
     /// Rows of the map world -> frame where the base ellipse is the unit circle.
     row_x: Vec2,
     row_y: Vec2,
+    /// Rows of the map world -> frame where the ellipse of semi-axes `a + m'`, `b + m'` is
+    /// the unit circle, `m' = margin (1 - 1e-6)`: that ellipse's interior lies in the
+    /// inflated region (see [`Self::inflated_segment_intersects`]), so a segment entering
+    /// it intersects without the exact distance. The base rows when `m'` rounds to zero.
+    inner_row_x: Vec2,
+    inner_row_y: Vec2,
 }
 
 /// A point classified against the (inflated) ellipse, in the ellipse frame.
@@ -63,11 +69,20 @@ impl Ellipse {
     pub(crate) fn new(center: Point2, azimuth_rad: f64, a: f64, b: f64, margin_m: f64) -> Self {
         let k = 1.0 + margin_m / b;
         let axis = Vec2::from_angle(azimuth_rad);
+        let inner_m = margin_m * (1.0 - 1e-6);
+        let (inner_row_x, inner_row_y) = if inner_m > 0.0 {
+            (axis / (a + inner_m), axis.perp() / (b + inner_m))
+        } else {
+            // The base ellipse's rows: the base test already missed, so this one does.
+            (axis / a, axis.perp() / b)
+        };
         Self {
             center,
             axis,
             row_x: axis / a,
             row_y: axis.perp() / b,
+            inner_row_x,
+            inner_row_y,
             a,
             b,
             margin_m,
@@ -212,13 +227,31 @@ impl Ellipse {
     }
 
     /// The margin case of [`Self::segment_intersects`] when the base ellipse is missed.
+    ///
+    /// Two cheap tests bracket the exact distance: a segment missing the ellipse scaled by
+    /// `k = 1 + margin / b` (which contains the region) misses; one entering the ellipse of
+    /// semi-axes `a + m'`, `b + m'` with `m' < margin` hits, since the points of that
+    /// ellipse, `((a + m') cos t, (b + m') sin t)`, lie at distance `m'` from the base
+    /// points `(a cos t, b sin t)`, and the set within `m'` of the (convex) base ellipse is
+    /// convex, so it holds their hull. The gap `margin - m' = 1e-6 margin` is far above
+    /// the rounding of the frame maps. Only segments between the two run the exact test.
     fn inflated_segment_intersects(&self, seg: &Segment) -> bool {
         let m = self.margin_m;
         let s = self.local(seg.start);
         let e = self.local(seg.end);
         let so = Point2::new(s.x * self.outer_inv_a, s.y * self.outer_inv_b);
         let eo = Point2::new(e.x * self.outer_inv_a, e.y * self.outer_inv_b);
-        segment_hits_disc(so, eo, Point2::ORIGIN, 1.0) && self.segment_distance_outside(s, e) < m
+        if !segment_hits_disc(so, eo, Point2::ORIGIN, 1.0) {
+            return false;
+        }
+        let inner = |p: Point2| {
+            let v = p - self.center;
+            Point2::new(v.dot(self.inner_row_x), v.dot(self.inner_row_y))
+        };
+        if segment_hits_disc(inner(seg.start), inner(seg.end), Point2::ORIGIN, 1.0) {
+            return true;
+        }
+        self.segment_distance_outside(s, e) < m
     }
 
     /// Distance to the base ellipse of a segment (ellipse frame) that does not enter it.
@@ -411,5 +444,54 @@ impl ArcClearance for Ellipse {
             }
         }
         smp
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_pcg::Pcg64;
+
+    use super::*;
+
+    /// The cheap inner-ellipse accept never says "hit" where the exact distance says
+    /// "miss": segments aimed at the thin band between the base and the inflated boundary.
+    #[test]
+    fn inner_accept_agrees_with_the_exact_distance() {
+        let mut rng = Pcg64::seed_from_u64(17);
+        let mut accepted = 0;
+        for k in 0..20_000 {
+            let (a, b) = (
+                rng.random_range(200.0..3_000.0),
+                rng.random_range(50.0..200.0),
+            );
+            let (a, b) = if a > b { (a, b) } else { (b + 1.0, b) };
+            let m = [1e-6, 0.5, 50.0, 400.0][k % 4];
+            let e = Ellipse::new(Point2::new(1e4, -3e3), rng.random_range(0.0..6.3), a, b, m);
+            let t = rng.random_range(0.0..core::f64::consts::TAU);
+            // A point near the inflated boundary and a direction roughly tangent to it.
+            let rim = e.center
+                + e.axis * ((a + m) * t.cos())
+                + e.axis.perp() * ((b + m) * t.sin() * rng.random_range(0.98..1.02));
+            let dir = Vec2::from_angle(rng.random_range(0.0..core::f64::consts::TAU));
+            let len = rng.random_range(1.0..2.0 * a);
+            let seg = Segment::new(rim - dir * len, rim + dir * rng.random_range(0.0..len));
+            let s = e.local(seg.start);
+            let en = e.local(seg.end);
+            let base_hit = segment_hits_disc(
+                e.unit_frame(seg.start),
+                e.unit_frame(seg.end),
+                Point2::ORIGIN,
+                1.0,
+            );
+            if base_hit {
+                continue;
+            }
+            let exact = e.segment_distance_outside(s, en) < m;
+            let fast = e.inflated_segment_intersects(&seg);
+            assert_eq!(fast, exact, "a {a} b {b} m {m} seg {seg:?}");
+            accepted += usize::from(fast);
+        }
+        assert!(accepted > 1_000, "only {accepted} hits exercised");
     }
 }
