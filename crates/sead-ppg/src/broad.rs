@@ -115,10 +115,13 @@ impl Grid {
     }
 
     /// Clamped cell index of coordinate `v` along an axis starting at `origin`.
+    ///
+    /// Truncation instead of `floor` (a library call on baseline x86-64): the same for the
+    /// positive values it is applied to; zero, negative values and NaN give cell 0.
     #[inline]
     fn index(&self, v: f64, origin: f64, n: usize) -> usize {
-        let k = ((v - origin) * self.inv_cell).floor();
-        if k <= 0.0 { 0 } else { (k as usize).min(n - 1) }
+        let k = (v - origin) * self.inv_cell;
+        if k > 0.0 { (k as usize).min(n - 1) } else { 0 }
     }
 
     /// Cells `(x0, x1, y0, y1)` (inclusive) that the box of half extents `hx`, `hy` around
