@@ -22,7 +22,7 @@ use sead_ppg::{
 };
 use serde::Serialize;
 
-use report::{Claims, Row, check_claims, report, rows};
+use report::{Claims, Optimum, Row, check_claims, report, rows};
 
 /// Arguments.
 #[derive(clap::Args)]
@@ -98,6 +98,8 @@ struct Setup {
     /// The six planners' settings at the paper's budget (the swarm planners' fitness is the
     /// paper's polyline length).
     config: PlannerConfig,
+    /// The reference planner's shortest path on `field` (the gap columns' yardstick).
+    optimum: Option<Optimum>,
 }
 
 fn workspace_root() -> PathBuf {
@@ -127,7 +129,18 @@ fn load(args: &Args) -> anyhow::Result<Setup> {
         config.population = 30;
         config.swarm.max_iterations = 20;
     }
+    // The unconstrained optimum (no area): the planners' search boxes are not clipped to
+    // the area here, so no planner can beat it.
+    let req = PlanRequest::new(uav.start, uav.goal, &field, uav.r_max_m());
+    let optimum = sead_ppg::ReferencePlanner::default()
+        .reference(&req)
+        .ok()
+        .map(|p| Optimum {
+            length_m: p.length_m,
+            lower_bound_m: p.lower_bound_m,
+        });
     Ok(Setup {
+        optimum,
         name: valid.name().to_owned(),
         field,
         specs,
@@ -294,7 +307,7 @@ fn run_in_pool(args: Args) -> anyhow::Result<()> {
     let tables = run_tables(&setup, runs, large_budget, args.seed)?;
     let (rows1, rows2) = table_rows(&setup, &tables, large_budget);
     let claims = check_claims(&rows1, &rows2);
-    let md = report(runs, &tables, &rows1, &rows2, &claims, t0);
+    let md = report(runs, &tables, &rows1, &rows2, &claims, setup.optimum, t0);
     println!("\n{md}");
     let results = Results {
         runs,
@@ -375,8 +388,13 @@ fn table_rows(setup: &Setup, tables: &Tables, large_budget: usize) -> (Vec<Row>,
     };
     let large_budget_label = |_: &str| format!("{large_budget} samples");
     (
-        rows(&tables.paper, &tables.names, &paper_budget),
-        rows(&tables.large, &tables.names, &large_budget_label),
+        rows(&tables.paper, &tables.names, &paper_budget, setup.optimum),
+        rows(
+            &tables.large,
+            &tables.names,
+            &large_budget_label,
+            setup.optimum,
+        ),
     )
 }
 
@@ -445,6 +463,7 @@ fn write_outputs(
         "paper_settings": rows1,
         "large_budget": rows2,
         "large_budget_samples": large_budget,
+        "reference": setup.optimum,
         "claims": {
             "shortest": claims.shortest,
             "fastest": claims.fastest,

@@ -74,8 +74,10 @@ impl PlannerKind {
 
 /// The settings of every planner kind; each kind reads only its own.
 ///
-/// `Default` gives the paper's Sec. 6.1 values (population 200, 100 iterations, the RRT
-/// family at 0.15 km steps and 500 samples) and this crate's documented defaults.
+/// `Default` gives the paper's swarm budget (population 200, 100 iterations, Sec. 6.1) and
+/// RRT-family settings that succeed on the paper's fields ([`RrtParams::default`]: 1 km
+/// steps, 3 000 samples, RRT* rewiring up to 3 km); [`PlannerConfig::paper`] has the
+/// paper's RRT values (0.15 km steps, 500 samples) for the reproduction of Table 3.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlannerConfig {
     /// Swarm population N_P of IBats-PPG and IPSO-PPG (default 200, paper Sec. 6.1).
@@ -98,6 +100,20 @@ impl Default for PlannerConfig {
             rrt: RrtParams::default(),
             sas: SasParams::default(),
             rrt_star: RrtStarParams::default(),
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// The paper's Sec. 6.1 settings for every planner: population 200, 100 iterations,
+    /// the RRT family at 0.15 km steps (SAS-RRT 0.15-0.3 km), 0.2 km tolerance, 500
+    /// samples, RRT* rewiring up to 0.45 km.
+    pub fn paper() -> Self {
+        Self {
+            rrt: RrtParams::paper(),
+            sas: SasParams::paper(),
+            rrt_star: RrtStarParams::paper(),
+            ..Self::default()
         }
     }
 }

@@ -11,8 +11,16 @@
 //! - [`SwarmPlanner`] is SI-PPG over any sead-swarm method; [`ipso_ppg`] and [`ibats_ppg`]
 //!   build the paper's IPSO-PPG and IBats-PPG. Its objective is [`WaypointProblem`], the
 //!   penalty fitness of Eqs. (15)-(18) as a [`sead_swarm::Problem`].
-//! - [`Rrt`], [`BiRrt`] (BERRT), [`SasRrt`] and [`RrtStar`] with the paper's settings as
-//!   defaults; every edge is checked exactly against the threats.
+//! - [`Rrt`], [`BiRrt`] (BERRT), [`SasRrt`] and [`RrtStar`]: defaults that cross fields of
+//!   the paper's size ([`RrtParams::default`]), the paper's own settings as
+//!   [`RrtParams::paper`] (and [`PlannerConfig::paper`]); every edge is checked exactly
+//!   against the threats.
+//! - Stop rules: every planner stops at its iteration budget, its evaluation budget or the
+//!   request's wall-clock [`sead_swarm::Deadline`] ([`PlanRequest::with_deadline`]),
+//!   whichever comes first, returns its best result so far and says which rule stopped it
+//!   ([`PlanStats::stopped_by`]). Only the deadline makes a result depend on the machine.
+//! - The search region: the search box of Eqs. (7)-(8) clipped to the request's area
+//!   ([`PlanRequest::with_area`], [`PlanRequest::region`]).
 //! - [`PlannerKind`] names the six planners (the names scenario files use) and
 //!   [`build_planner`] builds any of them from one [`PlannerConfig`].
 //! - [`flyable_path`] turns an outcome into the path a UAV flies: waypoints (pruned for the
@@ -24,7 +32,8 @@
 //!   ([`path::smooth`]) and chain exposure, and a sound disconnection test.
 //!
 //! Units: metres, radians (counter-clockwise from +x), seconds. Every random choice comes
-//! from the generator passed in; time is measured but never influences a result.
+//! from the generator passed in; time is measured but never influences a result, except
+//! through a deadline the caller sets.
 //!
 //! This crate depends on sead-geom, sead-dubins and sead-swarm only; it must not depend on
 //! sead-rendezvous (timing) or sead-sim (scenario files): it is pure computation and fails

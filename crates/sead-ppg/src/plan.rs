@@ -4,11 +4,12 @@
 use std::fmt;
 use std::time::Duration;
 
-use sead_geom::{Point2, Pose2, ThreatField};
-use sead_swarm::SwarmRng;
+use sead_geom::{Aabb, Point2, Pose2, ThreatField};
+use sead_swarm::{Deadline, StopReason, SwarmRng};
 use serde::Serialize;
 
 use crate::PpgError;
+use crate::path::SearchBox;
 use crate::path::{polyline_exposure_m, polyline_intersects, polyline_length_m};
 
 /// One single-UAV planning query: from a start pose to a goal pose through a threat field.
@@ -27,18 +28,85 @@ pub struct PlanRequest<'a> {
     pub field: &'a ThreatField,
     /// Minimum turn radius at the maximal speed, `v_max / omega` (paper Eq. 2), metres.
     pub r_max_m: f64,
+    /// The mission area: every planner searches only inside it (its search box of
+    /// Eqs. (7)-(8) is clipped to it, [`PlanRequest::region`]) and the disconnection proof
+    /// covers all of it. `None`: no bound beyond the search box (the paper's Sec. 6.1).
+    pub area: Option<Aabb>,
+    /// A wall-clock deadline: the planner stops at the first check after it and returns
+    /// the best result so far ([`PlanStats::stopped_by`] says so). The only source of
+    /// non-determinism ([`Deadline`]); `None` by default.
+    pub deadline: Option<Deadline>,
 }
 
 impl<'a> PlanRequest<'a> {
     /// A request from `start` to `goal` avoiding `field` (inflated already), turning at
-    /// `r_max_m`.
+    /// `r_max_m`, with no area and no deadline.
     pub fn new(start: Pose2, goal: Pose2, field: &'a ThreatField, r_max_m: f64) -> Self {
         Self {
             start,
             goal,
             field,
             r_max_m,
+            area: None,
+            deadline: None,
         }
+    }
+
+    /// The same request searching inside `area` only.
+    pub fn with_area(mut self, area: Aabb) -> Self {
+        self.area = Some(area);
+        self
+    }
+
+    /// The same request with a wall-clock deadline (`None`: none).
+    pub fn with_deadline(mut self, deadline: Option<Deadline>) -> Self {
+        self.deadline = deadline;
+        self
+    }
+
+    /// Where a planner with `search_box` searches: the box of Eqs. (7)-(8) around start and
+    /// goal, clipped to [`PlanRequest::area`] (start and goal always inside).
+    ///
+    /// ```
+    /// use sead_geom::{Aabb, Point2, Pose2, ThreatField};
+    /// use sead_ppg::{PlanRequest, SearchBox};
+    /// let field = ThreatField::new(Vec::new());
+    /// let req = PlanRequest::new(Pose2::new(1_000.0, 1_000.0, 0.0), Pose2::new(9_000.0, 2_000.0, 0.0), &field, 500.0)
+    ///     .with_area(Aabb::from_points(Point2::new(0.0, 0.0), Point2::new(10_000.0, 10_000.0)));
+    /// let r = req.region(&SearchBox::default());
+    /// assert_eq!((r.min.x, r.min.y, r.max.x, r.max.y), (0.0, 0.0, 10_000.0, 7_000.0));
+    /// ```
+    pub fn region(&self, search_box: &SearchBox) -> Aabb {
+        let (s, g) = (self.start.position, self.goal.position);
+        let grown = search_box.region(s, g);
+        let Some(area) = self.area else {
+            return grown;
+        };
+        let clipped = Aabb {
+            min: Point2::new(grown.min.x.max(area.min.x), grown.min.y.max(area.min.y)),
+            max: Point2::new(grown.max.x.min(area.max.x), grown.max.y.min(area.max.y)),
+        };
+        let ends = Aabb::from_points(s, g);
+        if clipped.min.x > clipped.max.x || clipped.min.y > clipped.max.y {
+            ends
+        } else {
+            clipped.union(ends)
+        }
+    }
+
+    /// The domain of the disconnection proof: the area when there is one, else the box of
+    /// start, goal and every threat grown by `margin_m`, so that a path leaving it could go
+    /// round the outside of every threat (the proof then covers the whole plane).
+    pub fn proof_domain(&self, margin_m: f64) -> Aabb {
+        if let Some(area) = self.area {
+            return area.union(Aabb::from_points(self.start.position, self.goal.position));
+        }
+        let ends = Aabb::from_points(self.start.position, self.goal.position);
+        let all = match self.field.aabb() {
+            Some(f) => ends.union(f),
+            None => ends,
+        };
+        all.inflated(margin_m)
     }
 
     /// Checks that every number is finite and the turn radius positive.
@@ -168,6 +236,20 @@ pub struct PlanStats {
     /// family. Not serialised (one number per iteration).
     #[serde(skip)]
     pub best_cost_history: Vec<f64>,
+    /// The budget rule that ended the search before the planner finished on its own:
+    /// [`StopReason::MaxIterations`] or [`StopReason::MaxEvaluations`] (deterministic) or
+    /// [`StopReason::Deadline`] (wall clock: the result is the best found by then).
+    /// `None` when the planner ended on its own (an RRT reached the goal). For the swarm
+    /// planners, the rule that stopped the winning run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<StopReason>,
+}
+
+impl PlanStats {
+    /// A wall-clock deadline ended the search: the result is the best found by then.
+    pub fn deadline_reached(&self) -> bool {
+        self.stopped_by == Some(StopReason::Deadline)
+    }
 }
 
 /// What a planner returns.
@@ -268,5 +350,6 @@ pub(crate) fn empty_stats() -> PlanStats {
         iterations: 0,
         elapsed: Duration::ZERO,
         best_cost_history: Vec::new(),
+        stopped_by: None,
     }
 }

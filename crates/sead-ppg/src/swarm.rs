@@ -1,19 +1,24 @@
 //! SI-PPG: swarm-intelligence path-point generation (paper Sec. 4.3, Fig. 9), generic over
 //! any sead-swarm method.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use rayon::prelude::*;
+use sead_geom::{Point2, Primitive, Segment, ThreatField};
 use sead_swarm::{
-    ImprovedBat, ImprovedBatParams, ImprovedPso, ImprovedPsoParams, Method, StopRules, SwarmRng,
-    fork_rng,
+    ImprovedBat, ImprovedBatParams, ImprovedPso, ImprovedPsoParams, Method, Problem, StopReason,
+    StopRules, SwarmRng, fork_rng,
 };
 use serde::{Deserialize, Serialize};
 
 use crate::path::{chain_exposure_m, chain_intersects, free_space_connected, smooth};
 use crate::plan::{empty_stats, prepare};
 use crate::problem::{PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
-use crate::{InfeasibleReason, PlanOutcome, PlanRequest, PlanStatus, Planner, PpgError, SearchBox};
+use crate::{
+    InfeasibleReason, PlanOutcome, PlanRequest, PlanStatus, Planner, PpgError, ReferencePlanner,
+    SearchBox,
+};
 
 /// How many middle waypoints L the swarm planner uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -45,6 +50,17 @@ pub struct SwarmPlannerConfig {
     pub objective: PathObjective,
     /// Iterations of the swarm method (default 100, the paper's).
     pub max_iterations: usize,
+    /// Cost evaluations of one swarm run (one L) at most (default `None`: no such bound).
+    /// With `max_iterations` and the request's deadline it makes the stop rule: the first
+    /// reached ends the run, which returns its best so far.
+    #[serde(default)]
+    pub max_evaluations: Option<u64>,
+    /// Beyond the paper: seed one individual of every run with the exact reference path
+    /// ([`crate::reference`]) resampled to L waypoints (default `false`; off for the paper
+    /// reproductions). Costs one reference plan per request (well under a millisecond on
+    /// the paper's fields) and never a worse result: the swarm keeps the best individual.
+    #[serde(default)]
+    pub reference_seed: bool,
     /// Work bound of one feasible-individual construction (default 32 attempts).
     pub init_attempts: usize,
     /// Grid resolution of the disconnection proof run when no feasible path was found
@@ -60,6 +76,8 @@ impl Default for SwarmPlannerConfig {
             penalty_delta: PAPER_PENALTY_DELTA,
             objective: PathObjective::Polyline,
             max_iterations: 100,
+            max_evaluations: None,
+            reference_seed: false,
             init_attempts: 32,
             proof_cells: 128,
         }
@@ -94,6 +112,9 @@ impl SwarmPlannerConfig {
         if self.max_iterations == 0 {
             return bad("max_iterations", "must be >= 1, got 0".into());
         }
+        if self.max_evaluations == Some(0) {
+            return bad("max_evaluations", "must be >= 1, got 0".into());
+        }
         Ok(())
     }
 }
@@ -105,7 +126,11 @@ impl SwarmPlannerConfig {
 /// penalty fitness (Eqs. 15-18), decode the best. The outcome is [`PlanStatus::Exact`] when
 /// the polyline (and in Dubins mode the chain) enters no threat, checked exactly;
 /// [`PlanStatus::Approximate`] with the best penalised path otherwise, unless a grid flood
-/// fill proves start and goal disconnected ([`InfeasibleReason::Disconnected`]).
+/// fill over the request's area (or, without one, every threat and a margin) proves start
+/// and goal disconnected ([`InfeasibleReason::Disconnected`]).
+///
+/// Stop rule per run: `max_iterations`, `max_evaluations` and the request's deadline, the
+/// first reached wins; the winning run's rule is in [`crate::PlanStats::stopped_by`].
 #[derive(Clone, Debug)]
 pub struct SwarmPlanner<M> {
     name: String,
@@ -180,6 +205,7 @@ struct Run {
     evaluations: u64,
     iterations: usize,
     history: Vec<f64>,
+    stop_reason: StopReason,
 }
 
 impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
@@ -197,10 +223,12 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 return Ok(PlanOutcome::infeasible(reason, stats));
             }
         };
-        let region = self
-            .config
-            .search_box
-            .region(req.start.position, req.goal.position);
+        let region = req.region(&self.config.search_box);
+        let seed_path = if self.config.reference_seed {
+            reference_polyline(req)
+        } else {
+            None
+        };
         let counts: Vec<usize> = match self.config.waypoints {
             WaypointCount::Fixed(l) => vec![l],
             WaypointCount::Auto { min, max } => (min..=max).collect(),
@@ -209,6 +237,8 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
         let streams: Vec<SwarmRng> = counts.iter().map(|_| fork_rng(rng)).collect();
         let stop = StopRules {
             max_iterations: Some(self.config.max_iterations),
+            max_evaluations: self.config.max_evaluations,
+            deadline: req.deadline,
             ..StopRules::default()
         };
         let runs: Vec<Result<Run, PpgError>> = counts
@@ -226,7 +256,17 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                     req.r_max_m,
                     self.config.init_attempts,
                 );
-                let result = sead_swarm::minimize(&problem, &self.method, &stop, &mut run_rng)?;
+                let result = match &seed_path {
+                    Some(path) => {
+                        let seeded = Seeded {
+                            inner: &problem,
+                            seed: seed_vector(field, path, l),
+                            handed_out: AtomicBool::new(false),
+                        };
+                        sead_swarm::minimize(&seeded, &self.method, &stop, &mut run_rng)?
+                    }
+                    None => sead_swarm::minimize(&problem, &self.method, &stop, &mut run_rng)?,
+                };
                 let fitness = problem.terms(&result.best_x).fitness;
                 Ok(Run {
                     fitness,
@@ -234,6 +274,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                     evaluations: result.evaluations,
                     iterations: result.iterations,
                     history: result.history,
+                    stop_reason: result.stop_reason,
                 })
             })
             .collect();
@@ -260,6 +301,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
             ));
         };
         stats.best_cost_history = best.history;
+        stats.stopped_by = Some(best.stop_reason);
         let mut outcome = PlanOutcome::checked(field, best.waypoints, stats);
         if outcome.status.is_exact() && self.config.objective == PathObjective::DubinsChain {
             let chain = smooth(req, &outcome.waypoints)?;
@@ -274,7 +316,7 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 field,
                 req.start.position,
                 req.goal.position,
-                region,
+                req.proof_domain(PROOF_MARGIN_M),
                 self.config.proof_cells,
             )
         {
@@ -283,5 +325,85 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
         }
         outcome.stats.elapsed = t0.elapsed();
         Ok(outcome)
+    }
+}
+
+/// How far beyond the threats the disconnection proof looks without an area, metres.
+const PROOF_MARGIN_M: f64 = 1_000.0;
+
+/// The reference path of `req` as a threat-free polyline (start and goal included), or
+/// `None` when there is none.
+fn reference_polyline(req: &PlanRequest<'_>) -> Option<Vec<Point2>> {
+    let planner = ReferencePlanner {
+        area: req.area,
+        ..ReferencePlanner::default()
+    };
+    let path = planner.reference(req).ok()?;
+    Some(path.circumscribed_polyline(core::f64::consts::FRAC_PI_8))
+}
+
+/// The middle points of `path` (start and goal included) as a decision vector of `l`
+/// waypoints: with fewer middle points than `l`, the longest segments are split in half
+/// (the polyline is unchanged); with more, the point whose removal adds the least length is
+/// dropped, preferring those whose shortcut clears `field` (exact), until `l` are left.
+pub(crate) fn seed_vector(field: &ThreatField, path: &[Point2], l: usize) -> Vec<f64> {
+    let mut pts: Vec<Point2> = path.to_vec();
+    if pts.len() < 2 {
+        return Vec::new();
+    }
+    while pts.len() < l + 2 {
+        let (k, _) = pts
+            .windows(2)
+            .enumerate()
+            .map(|(k, w)| (k, w[0].distance(w[1])))
+            .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        let mid = pts[k].lerp(pts[k + 1], 0.5);
+        pts.insert(k + 1, mid);
+    }
+    while pts.len() > l + 2 {
+        let (k, _) = (1..pts.len() - 1)
+            .map(|k| {
+                let added = pts[k - 1].distance(pts[k]) + pts[k].distance(pts[k + 1])
+                    - pts[k - 1].distance(pts[k + 1]);
+                let shortcut = Primitive::Segment(Segment::new(pts[k - 1], pts[k + 1]));
+                // A blocked shortcut ranks after every free one.
+                let rank = if field.intersects(&shortcut) {
+                    added + 1e12
+                } else {
+                    added
+                };
+                (k, rank)
+            })
+            .fold((1, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+        pts.remove(k);
+    }
+    pts[1..pts.len() - 1]
+        .iter()
+        .flat_map(|p| [p.x, p.y])
+        .collect()
+}
+
+/// A waypoint problem whose first feasible individual is a given seed.
+struct Seeded<'p, 'f> {
+    inner: &'p WaypointProblem<'f>,
+    seed: Vec<f64>,
+    handed_out: AtomicBool,
+}
+
+impl Problem for Seeded<'_, '_> {
+    fn bounds(&self) -> &[[f64; 2]] {
+        self.inner.bounds()
+    }
+
+    fn cost(&self, x: &[f64]) -> f64 {
+        self.inner.cost(x)
+    }
+
+    fn feasible_individual(&self, rng: &mut SwarmRng, out: &mut [f64]) -> bool {
+        if out.len() == self.seed.len() && !self.handed_out.swap(true, Ordering::Relaxed) {
+            out.copy_from_slice(&self.seed);
+            return true;
+        }
+        self.inner.feasible_individual(rng, out)
     }
 }

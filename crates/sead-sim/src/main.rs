@@ -99,6 +99,12 @@ struct PlanArgs {
     /// `planner.rrt.iterations` (RRT family).
     #[arg(long)]
     iterations: Option<u32>,
+    /// Planning deadline, seconds of wall time (replacing the scenario's
+    /// `planner.deadline_s`): the planners stop there and the best plan found by then is
+    /// returned, marked as such in the report and on stdout. The one option that makes the
+    /// result depend on the machine.
+    #[arg(long)]
+    deadline_s: Option<f64>,
     /// Time step of the flight simulation and of trajectory.csv, seconds.
     #[arg(long, default_value_t = 0.5)]
     step_s: f64,

@@ -36,7 +36,7 @@ use crate::scenario::{PlannerSettings, Scenario};
 use crate::trajectory::FlightSample;
 
 /// Planner settings given on the command line, replacing the scenario's.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Overrides {
     /// `--seed`: the master seed.
     pub seed: Option<u64>,
@@ -46,6 +46,8 @@ pub struct Overrides {
     pub population: Option<u32>,
     /// `--iterations`: the swarm iterations, or the RRT family's iterations.
     pub iterations: Option<u32>,
+    /// `--deadline-s`: the planning deadline, seconds (`planner.deadline_s`).
+    pub deadline_s: Option<f64>,
 }
 
 impl Overrides {
@@ -79,6 +81,10 @@ impl Overrides {
                 settings.rrt.iterations = iterations;
             }
             record("--iterations", iterations.to_string());
+        }
+        if let Some(deadline_s) = self.deadline_s {
+            settings.deadline_s = Some(deadline_s);
+            record("--deadline-s", deadline_s.to_string());
         }
         applied
     }
@@ -247,14 +253,19 @@ mod tests {
             planner: Some(PlannerKind::Rrt),
             population: None,
             iterations: Some(77),
+            deadline_s: Some(0.25),
         }
         .apply(&mut settings);
         assert_eq!(settings.seed, 9);
+        assert_eq!(settings.deadline_s, Some(0.25));
         assert_eq!(settings.method, PlannerKind::Rrt);
         assert_eq!(settings.rrt.iterations, 77);
         assert_eq!(settings.iterations, PlannerSettings::default().iterations);
         let options: Vec<&str> = applied.iter().map(|o| o.option.as_str()).collect();
-        assert_eq!(options, ["--planner", "--seed", "--iterations"]);
+        assert_eq!(
+            options,
+            ["--planner", "--seed", "--iterations", "--deadline-s"]
+        );
         assert_eq!(applied[0].value, "Rrt");
     }
 

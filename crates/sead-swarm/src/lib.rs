@@ -80,6 +80,7 @@ macro_rules! delegate_method {
 }
 
 mod bat;
+mod deadline;
 mod error;
 pub mod functions;
 mod nelder_mead;
@@ -89,6 +90,7 @@ mod rng;
 mod runner;
 
 pub use bat::{Bat, BatParams, BatState, DEFAULT_BAT_POPULATION, ImprovedBat, ImprovedBatParams};
+pub use deadline::Deadline;
 pub use error::SwarmError;
 pub use nelder_mead::{
     ConvergenceTest, DEFAULT_ITERATIONS_PER_DIMENSION, NelderMead, NelderMeadParams,

@@ -4,12 +4,15 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use crate::{Problem, SwarmError, SwarmRng, check_bounds, rng::uniform};
+use crate::{Deadline, Problem, SwarmError, SwarmRng, check_bounds, rng::uniform};
 
 /// When a run stops. Every rule that is `Some` is active; the run stops at the first
-/// one that fires (checked after the initialisation and after every iteration).
+/// one that fires (checked after the initialisation and after every iteration) and
+/// returns the best point so far, with the rule in [`RunResult::stop_reason`].
 ///
-/// A population run needs `max_iterations` or `max_evaluations`; see [`Runner::run`].
+/// A population run needs `max_iterations`, `max_evaluations` or `deadline`; see
+/// [`Runner::run`]. Only `deadline` makes a result depend on the machine (see
+/// [`Deadline`]); it is not serialised (an instant means nothing in a file).
 ///
 /// ```
 /// let stop = sead_swarm::StopRules { max_iterations: Some(100), ..Default::default() };
@@ -27,6 +30,11 @@ pub struct StopRules {
     pub target_cost: Option<f64>,
     /// Stop when the best cost has not strictly decreased for this many iterations.
     pub stall_iterations: Option<usize>,
+    /// Stop at the first check after this wall-clock instant (the one non-deterministic
+    /// rule). The coefficients that vary over a run ([`Progress::fraction`]) follow the
+    /// iteration and evaluation budgets only, never the clock.
+    #[serde(skip)]
+    pub deadline: Option<Deadline>,
 }
 
 impl StopRules {
@@ -44,6 +52,12 @@ impl StopRules {
             max_evaluations: Some(evaluations),
             ..Self::default()
         }
+    }
+
+    /// The same rules with `deadline` as well (the earlier one when a deadline is set).
+    pub fn with_deadline(mut self, deadline: Option<Deadline>) -> Self {
+        self.deadline = Deadline::earliest(self.deadline, deadline);
+        self
     }
 
     /// Checks the rules themselves (not whether the run is bounded).
@@ -73,9 +87,9 @@ impl StopRules {
         Ok(())
     }
 
-    /// Whether the rules bound the run's length.
+    /// Whether the rules bound the run's length (in work or in wall time).
     pub fn is_bounded(&self) -> bool {
-        self.max_iterations.is_some() || self.max_evaluations.is_some()
+        self.max_iterations.is_some() || self.max_evaluations.is_some() || self.deadline.is_some()
     }
 
     /// Which rule, if any, fires for the given state. `stalled_for` is the number of
@@ -95,6 +109,8 @@ impl StopRules {
             Some(StopReason::MaxIterations)
         } else if self.stall_iterations.is_some_and(|s| stalled_for >= s) {
             Some(StopReason::Stalled)
+        } else if self.deadline.is_some_and(|d| d.reached()) {
+            Some(StopReason::Deadline)
         } else {
             None
         }
@@ -114,6 +130,8 @@ pub enum StopReason {
     Stalled,
     /// The method's own convergence test passed (Nelder-Mead, paper Eq. (32)).
     Converged,
+    /// [`StopRules::deadline`] passed (wall clock: the one non-deterministic stop).
+    Deadline,
 }
 
 /// What a run returns.
@@ -523,8 +541,8 @@ impl<'a, 'o, P: Problem + ?Sized, M: Method> Runner<'a, 'o, P, M> {
     /// Runs to the first stop rule that fires.
     ///
     /// # Errors
-    /// [`SwarmError::UnboundedRun`] when neither `max_iterations` nor `max_evaluations`
-    /// is set; invalid stop rules or bounds; a NaN cost.
+    /// [`SwarmError::UnboundedRun`] when none of `max_iterations`, `max_evaluations` and
+    /// `deadline` is set; invalid stop rules or bounds; a NaN cost.
     pub fn run(mut self, rng: &mut SwarmRng) -> Result<RunResult, SwarmError> {
         let stop = self.stop.clone();
         stop.check()?;

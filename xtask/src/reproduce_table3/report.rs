@@ -7,6 +7,23 @@ use serde::Serialize;
 
 use super::{RunRecord, Tables};
 
+/// The reference planner's shortest threat-free path on the planned UAV's (inflated) field:
+/// what the "gap to the optimum" columns measure against.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub(super) struct Optimum {
+    /// Length of the reference path, metres (the optimum, or with ellipses an upper bound).
+    pub(super) length_m: f64,
+    /// Certified lower bound on the optimum, metres (equal without ellipses).
+    pub(super) lower_bound_m: f64,
+}
+
+impl Optimum {
+    /// `length_m` above the reference, percent.
+    fn gap_pct(&self, length_m: f64) -> f64 {
+        100.0 * (length_m - self.length_m) / self.length_m
+    }
+}
+
 /// One row of a table (statistics over the exact runs; time and counts over all runs).
 #[derive(Clone, Debug, Serialize)]
 pub(super) struct Row {
@@ -19,6 +36,9 @@ pub(super) struct Row {
     length_std_km: Option<f64>,
     length_best_km: Option<f64>,
     length_worst_km: Option<f64>,
+    /// Mean and largest polyline length above the reference path's, percent.
+    gap_mean_pct: Option<f64>,
+    gap_worst_pct: Option<f64>,
     dubins_mean_km: Option<f64>,
     dubins_of_best_km: Option<f64>,
     dubins_pruned_mean_km: Option<f64>,
@@ -40,6 +60,7 @@ pub(super) fn rows(
     records: &[RunRecord],
     names: &[String],
     budget: &dyn Fn(&str) -> String,
+    optimum: Option<Optimum>,
 ) -> Vec<Row> {
     names
         .iter()
@@ -56,6 +77,9 @@ pub(super) fn rows(
                 .map(|d| d / 1e3)
                 .collect();
             let best = ok.iter().min_by(|a, b| a.length_m.total_cmp(&b.length_m));
+            let gaps: Vec<f64> = optimum
+                .map(|o| ok.iter().map(|r| o.gap_pct(r.length_m)).collect())
+                .unwrap_or_default();
             Some(Row {
                 planner: name.clone(),
                 budget: budget(name),
@@ -66,6 +90,8 @@ pub(super) fn rows(
                 length_std_km: std_dev(&km),
                 length_best_km: km.iter().copied().reduce(f64::min),
                 length_worst_km: km.iter().copied().reduce(f64::max),
+                gap_mean_pct: mean(&gaps),
+                gap_worst_pct: gaps.iter().copied().reduce(f64::max),
                 dubins_mean_km: mean(&dubins),
                 dubins_of_best_km: best.and_then(|b| b.dubins_length_m).map(|d| d / 1e3),
                 dubins_pruned_mean_km: mean(
@@ -90,19 +116,21 @@ fn markdown(title: &str, rows: &[Row]) -> String {
     let f = |v: Option<f64>, d: usize| v.map_or("-".to_owned(), |x| format!("{x:.d$}"));
     let mut s = format!("### {title}\n\n");
     s.push_str(
-        "| Planner | Budget | Length mean (km) | Std (km) | Best (km) | Worst (km) | Dubins mean (km) | Dubins of best (km) | Dubins pruned mean (km) | Nodes | Time (ms) | Success | Evaluations |\n",
+        "| Planner | Budget | Length mean (km) | Std (km) | Best (km) | Worst (km) | Gap mean (%) | Gap worst (%) | Dubins mean (km) | Dubins of best (km) | Dubins pruned mean (km) | Nodes | Time (ms) | Success | Evaluations |\n",
     );
-    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    s.push_str("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {}/{} ({:.0} %) | {:.0} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.2} | {}/{} ({:.0} %) | {:.0} |",
             r.planner,
             r.budget,
             f(r.length_mean_km, 3),
             f(r.length_std_km, 3),
             f(r.length_best_km, 3),
             f(r.length_worst_km, 3),
+            f(r.gap_mean_pct, 2),
+            f(r.gap_worst_pct, 2),
             f(r.dubins_mean_km, 3),
             f(r.dubins_of_best_km, 3),
             f(r.dubins_pruned_mean_km, 3),
@@ -211,9 +239,32 @@ pub(super) fn report(
     rows1: &[Row],
     rows2: &[Row],
     claims: &Claims,
+    optimum: Option<Optimum>,
     t0: Instant,
 ) -> String {
     let mut md = String::new();
+    match optimum {
+        Some(o) => {
+            let _ = writeln!(
+                md,
+                "Gap to the optimum: each exact run's polyline length above the reference \
+                 planner's shortest threat-free path on the same inflated field, {:.3} km{}.\n",
+                o.length_m / 1e3,
+                if o.lower_bound_m < o.length_m {
+                    format!(
+                        " (with ellipses, the optimum lies in [{:.3}, {:.3}] km)",
+                        o.lower_bound_m / 1e3,
+                        o.length_m / 1e3
+                    )
+                } else {
+                    String::new()
+                }
+            );
+        }
+        None => {
+            md.push_str("Gap to the optimum: no reference path (start and goal disconnected).\n\n")
+        }
+    }
     md.push_str(&markdown(
         &format!(
             "Table 3, paper settings ({runs} runs; {:.1} s wall clock)",

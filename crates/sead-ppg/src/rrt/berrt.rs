@@ -1,6 +1,6 @@
 //! BERRT, the bidirectional RRT.
 
-use sead_swarm::SwarmRng;
+use sead_swarm::{StopReason, SwarmRng};
 
 use super::sampling::{StepRule, extend, sample, segment_free, steer};
 use super::tree::Tree;
@@ -48,7 +48,14 @@ impl Planner for BiRrt {
             return Ok(PlanOutcome::checked(field, path, o.stats(2, 0)));
         }
         let rule = StepRule::Fixed(p.step_m);
+        let mut iterations = 0;
+        let mut stopped_by = StopReason::MaxIterations;
         for it in 1..=p.max_iterations {
+            if let Some(reason) = o.budget_spent() {
+                stopped_by = reason;
+                break;
+            }
+            iterations = it;
             // Tree `a` grows towards the sample, tree `b` connects.
             let a = (it - 1) % 2;
             let b = 1 - a;
@@ -89,13 +96,12 @@ impl Planner for BiRrt {
             }
         }
         let reason = InfeasibleReason::BudgetExhausted {
-            iterations: p.max_iterations,
+            iterations,
             closest_m: o.closest_m,
         };
         let size = trees[0].len() + trees[1].len();
-        Ok(PlanOutcome::infeasible(
-            reason,
-            o.stats(size, p.max_iterations),
-        ))
+        let mut stats = o.stats(size, iterations);
+        stats.stopped_by = Some(stopped_by);
+        Ok(PlanOutcome::infeasible(reason, stats))
     }
 }

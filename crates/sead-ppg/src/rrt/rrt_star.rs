@@ -1,6 +1,6 @@
 //! RRT*: RRT with choose-parent and rewiring.
 
-use sead_swarm::SwarmRng;
+use sead_swarm::{StopReason, SwarmRng};
 use serde::{Deserialize, Serialize};
 
 use super::sampling::{sample, segment_free, steer};
@@ -15,7 +15,9 @@ use crate::{InfeasibleReason, PlanOutcome, PlanRequest, Planner, PpgError};
 /// of the search box (an upper bound of the free area).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RrtStarParams {
-    /// Largest rewiring radius, metres (default 3 steps, 0.45 km).
+    /// Largest rewiring radius, metres (default 3 km, three default steps: rewiring
+    /// over a few km is what straightens an RRT* path across a 40 km field; the paper's
+    /// setting, [`RrtStarParams::paper`], is 3 of its steps, 0.45 km).
     pub rewire_radius_cap_m: f64,
     /// Stop at the first path instead of spending the whole budget improving it
     /// (default `false`: RRT* as published).
@@ -24,6 +26,17 @@ pub struct RrtStarParams {
 
 impl Default for RrtStarParams {
     fn default() -> Self {
+        Self {
+            rewire_radius_cap_m: 3_000.0,
+            stop_at_first_solution: false,
+        }
+    }
+}
+
+impl RrtStarParams {
+    /// The setting of the Table 3 reproduction: a 0.45 km cap (3 paper steps), the whole
+    /// budget spent.
+    pub fn paper() -> Self {
         Self {
             rewire_radius_cap_m: 450.0,
             stop_at_first_solution: false,
@@ -75,11 +88,17 @@ impl Planner for RrtStar {
         let mut near: Vec<u32> = Vec::new();
         let mut stack: Vec<u32> = Vec::new();
         let mut iterations = 0;
+        let mut stopped_by = Some(StopReason::MaxIterations);
         for it in 1..=p.max_iterations {
-            iterations = it;
             if self.star.stop_at_first_solution && !goal_nodes.is_empty() {
+                stopped_by = None;
                 break;
             }
+            if let Some(reason) = o.budget_spent() {
+                stopped_by = Some(reason);
+                break;
+            }
+            iterations = it;
             let q = sample(rng, o.region, goal, p.goal_bias);
             let nearest = tree.nearest(q);
             let from = tree.pts[nearest as usize];
@@ -131,7 +150,8 @@ impl Planner for RrtStar {
             let cb = tree.cost_m[b as usize] + tree.pts[b as usize].distance(goal);
             ca.total_cmp(&cb).then(a.cmp(&b))
         });
-        let stats = o.stats(tree.len(), iterations);
+        let mut stats = o.stats(tree.len(), iterations);
+        stats.stopped_by = stopped_by;
         match best {
             Some(k) => Ok(PlanOutcome::checked(
                 field,

@@ -17,9 +17,9 @@ use crate::{PlanOutcome, PlanRequest, Planner, PpgError};
 /// every threat and shrinks to 0.15 km near threats.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SasParams {
-    /// Smallest step, metres (paper: 0.15 km).
+    /// Smallest step, metres (default 1 km; paper: 0.15 km).
     pub min_step_m: f64,
-    /// Largest step, metres (paper: 0.3 km).
+    /// Largest step, metres (default 2 km; paper: 0.3 km).
     pub max_step_m: f64,
     /// Step per metre of clearance (default 0.5).
     pub clearance_gain: f64,
@@ -27,6 +27,17 @@ pub struct SasParams {
 
 impl Default for SasParams {
     fn default() -> Self {
+        Self {
+            min_step_m: 1_000.0,
+            max_step_m: 2_000.0,
+            clearance_gain: 0.5,
+        }
+    }
+}
+
+impl SasParams {
+    /// The paper's Sec. 6.1 step range: 0.15 km to 0.3 km (gain 0.5, not given by it).
+    pub fn paper() -> Self {
         Self {
             min_step_m: 150.0,
             max_step_m: 300.0,

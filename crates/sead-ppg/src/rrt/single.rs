@@ -1,6 +1,6 @@
 //! RRT, and the single-tree search it shares with SAS-RRT.
 
-use sead_swarm::SwarmRng;
+use sead_swarm::{StopReason, SwarmRng};
 
 use super::sampling::{StepRule, extend, sample, segment_free};
 use super::tree::Tree;
@@ -24,7 +24,14 @@ pub(super) fn plan_single(
         let path = close_at(vec![o.start], goal);
         return Ok(PlanOutcome::checked(field, path, o.stats(1, 0)));
     }
+    let mut iterations = 0;
+    let mut stopped_by = StopReason::MaxIterations;
     for it in 1..=params.max_iterations {
+        if let Some(reason) = o.budget_spent() {
+            stopped_by = reason;
+            break;
+        }
+        iterations = it;
         let q = sample(rng, o.region, goal, params.goal_bias);
         let Some(k) = extend(&mut tree, field, q, rule, &mut o.evaluations) else {
             continue;
@@ -38,10 +45,11 @@ pub(super) fn plan_single(
         }
     }
     let reason = InfeasibleReason::BudgetExhausted {
-        iterations: params.max_iterations,
+        iterations,
         closest_m: o.closest_m,
     };
-    let stats = o.stats(tree.len(), params.max_iterations);
+    let mut stats = o.stats(tree.len(), iterations);
+    stats.stopped_by = Some(stopped_by);
     Ok(PlanOutcome::infeasible(reason, stats))
 }
 

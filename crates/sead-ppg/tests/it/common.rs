@@ -53,12 +53,12 @@ pub fn six_planners(objective: PathObjective) -> Vec<Box<dyn Planner>> {
             objective,
             ..SwarmPlannerConfig::default()
         },
-        rrt: RrtParams::default().with_max_iterations(6_000),
+        rrt: RrtParams::paper().with_max_iterations(6_000),
         rrt_star: RrtStarParams {
             stop_at_first_solution: true,
-            ..Default::default()
+            ..RrtStarParams::paper()
         },
-        ..PlannerConfig::default()
+        ..PlannerConfig::paper()
     };
     PlannerKind::ALL
         .iter()

@@ -21,6 +21,7 @@ fn exact_outcome(waypoints: Vec<Point2>) -> PlanOutcome {
             iterations: 0,
             elapsed: Duration::ZERO,
             best_cost_history: Vec::new(),
+            stopped_by: None,
         },
         waypoints,
     }

@@ -107,8 +107,8 @@ fn sas_rrt_steps_stay_within_its_range() {
     let field = crossing_field();
     let req = PlanRequest::new(crossing_start(), crossing_goal(), &field, 600.0);
     let p = SasRrt::new(
-        RrtParams::default().with_max_iterations(6_000),
-        SasParams::default(),
+        RrtParams::paper().with_max_iterations(6_000),
+        SasParams::paper(),
     )
     .unwrap();
     let out = p.plan(&req, &mut sead_swarm::rng_from_seed(8)).unwrap();
@@ -127,10 +127,10 @@ fn sas_rrt_steps_stay_within_its_range() {
 fn rrt_family_respects_the_iteration_budget() {
     let field = crossing_field();
     let req = PlanRequest::new(crossing_start(), crossing_goal(), &field, 600.0);
-    let paper = RrtParams::default();
+    let paper = RrtParams::paper();
     let planners: Vec<Box<dyn Planner>> = vec![
         Box::new(sead_ppg::Rrt::new(paper).unwrap()),
-        Box::new(SasRrt::new(paper, SasParams::default()).unwrap()),
+        Box::new(SasRrt::new(paper, SasParams::paper()).unwrap()),
     ];
     for p in planners {
         let out = p.plan(&req, &mut sead_swarm::rng_from_seed(1)).unwrap();

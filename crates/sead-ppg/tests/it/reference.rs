@@ -368,7 +368,10 @@ proptest! {
         }
     }
 
-    /// No planner returns a threat-free polyline shorter than the reference's lower bound.
+    /// No planner (the six of Table 3, a reference-seeded swarm, the reference planner)
+    /// returns a threat-free polyline shorter than the reference's lower bound: that would
+    /// be a geometry bug in one of them. And the reference path is threat free under the
+    /// exact checks (`assert_valid`).
     #[test]
     fn no_planner_beats_the_reference((specs, margin) in threats(), seed in 0u64..1_000) {
         let field = ThreatField::from_specs(&specs, margin).unwrap();
@@ -383,13 +386,16 @@ proptest! {
                 max_iterations: 20,
                 ..SwarmPlannerConfig::default()
             },
-            rrt: RrtParams { step_m: 500.0, ..RrtParams::default() }.with_max_iterations(3_000),
+            rrt: RrtParams { step_m: 500.0, ..RrtParams::default() }.with_max_iterations(1_500),
             ..PlannerConfig::default()
         };
-        let mut planners: Vec<Box<dyn Planner>> = [PlannerKind::IpsoPpg, PlannerKind::Rrt]
+        let mut planners: Vec<Box<dyn Planner>> = PlannerKind::ALL
             .iter()
             .map(|&k| build_planner(k, &config).unwrap())
             .collect();
+        let mut seeded = config.clone();
+        seeded.swarm.reference_seed = true;
+        planners.push(build_planner(PlannerKind::IbatsPpg, &seeded).unwrap());
         planners.push(Box::new(ReferencePlanner::default()));
         for planner in &planners {
             let out = planner.plan(&req, &mut sead_swarm::rng_from_seed(seed)).unwrap();

@@ -96,9 +96,15 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
             planner: args.planner,
             population: args.population,
             iterations: args.iterations,
+            deadline_s: args.deadline_s,
         },
         min_separation_m: args.min_separation_m,
     };
+    if let Ok(valid) = scenario.validate() {
+        for warning in valid.unit_warnings() {
+            tracing::warn!("{warning}");
+        }
+    }
     let bar = Bar::new(!quiet && stderr_is_terminal());
     let started = Instant::now();
     let run = plan_run_observed(&scenario, &source.file_name, &options, &|p| bar.observe(p));

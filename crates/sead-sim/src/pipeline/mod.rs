@@ -26,6 +26,7 @@
 //!    UAVs.
 
 mod plan;
+mod rescue;
 mod simulate;
 mod verify;
 
@@ -330,6 +331,20 @@ impl fmt::Display for MissionPlan {
             )?;
         }
         writeln!(f)?;
+        let cut: Vec<&str> = self
+            .paths
+            .iter()
+            .filter(|p| p.stats.deadline_reached())
+            .map(|p| p.uav_id.as_str())
+            .collect();
+        if !cut.is_empty() {
+            writeln!(
+                f,
+                "Planning deadline reached: the paths of {} are the best found by then.",
+                cut.join(", ")
+            )?;
+            writeln!(f)?;
+        }
         let sim = &self.simulation;
         let inside: usize = sim.flights.iter().map(|fl| fl.samples_in_threat).sum();
         let samples: usize = sim.flights.iter().map(|fl| fl.samples).sum();

@@ -3,14 +3,15 @@
 
 use rayon::prelude::*;
 use sead_dubins::DubinsChain;
-use sead_geom::Point2;
+use sead_geom::{Aabb, Point2};
 use sead_ppg::{
-    FlyableError, PathObjective, PlanRequest, PlanStats, Planner, PlannerConfig, PlannerKind,
-    RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig, WaypointCount, build_planner,
-    flyable_path, path,
+    FlyableError, FlyablePath, InfeasibleReason, PathObjective, PlanRequest, PlanStats, PlanStatus,
+    Planner, PlannerConfig, PlannerKind, RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig,
+    WaypointCount, build_planner, flyable_path, path,
 };
-use sead_swarm::derive_rng;
+use sead_swarm::{Deadline, derive_rng};
 
+use super::rescue;
 use super::{PipelineError, Progress};
 use crate::scenario::{PlannerSettings, ValidScenario, ValidUav};
 
@@ -19,7 +20,10 @@ use crate::scenario::{PlannerSettings, ValidScenario, ValidUav};
 pub struct UavPath {
     /// The UAV.
     pub uav_id: String,
-    /// The planner's name.
+    /// Who made the path: the planner's name; `Direct` when the direct Dubins path from
+    /// start to goal was already threat free (no search); the planner's name with
+    /// `+ reference seed` when its first result was not flyable and a run seeded with the
+    /// exact reference path was; `Reference` when the reference path was the fallback.
     pub planner: String,
     /// The planner's statistics.
     pub stats: PlanStats,
@@ -37,27 +41,43 @@ pub struct UavPath {
 /// steps and budgets, SAS-RRT's step range from `rrt.step_m` to `rrt.max_step_m`, the swarm
 /// planners' fitness measuring `swarm_objective`, every other setting at sead-ppg's default.
 pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective) -> PlannerConfig {
+    let evaluations = settings.evaluations;
     PlannerConfig {
         population: settings.population as usize,
         swarm: SwarmPlannerConfig {
             waypoints: WaypointCount::Fixed(settings.waypoints as usize),
             objective: swarm_objective,
             max_iterations: settings.iterations as usize,
+            max_evaluations: evaluations,
             ..SwarmPlannerConfig::default()
         },
         rrt: RrtParams {
             step_m: settings.rrt.step_m,
             goal_tolerance_m: settings.rrt.goal_tolerance_m,
             max_iterations: settings.rrt.iterations as usize,
-            ..RrtParams::default()
+            max_evaluations: evaluations,
+            ..RrtParams::paper()
         },
         sas: SasParams {
             min_step_m: settings.rrt.step_m,
             max_step_m: settings.rrt.max_step_m,
-            ..SasParams::default()
+            ..SasParams::paper()
         },
-        rrt_star: RrtStarParams::default(),
+        rrt_star: RrtStarParams {
+            rewire_radius_cap_m: settings.rrt.rewire_radius_m,
+            ..RrtStarParams::paper()
+        },
     }
+}
+
+/// The planners of the planning stage: the scenario's, and for a swarm planner the same
+/// planner seeding one individual with the reference path (the first rescue).
+struct Planners {
+    main: Box<dyn Planner>,
+    seeded: Option<Box<dyn Planner>>,
+    hint: &'static str,
+    area: Aabb,
+    deadline: Option<Deadline>,
 }
 
 /// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]).
@@ -67,20 +87,39 @@ pub(super) fn plan_paths(
     observer: &(dyn Fn(Progress<'_>) + Sync),
 ) -> Result<Vec<UavPath>, PipelineError> {
     let settings = scenario.planner();
+    // The deadline counts from the start of the planning stage.
+    let deadline = settings
+        .deadline_s
+        .map(|s| Deadline::after(std::time::Duration::from_secs_f64(s.max(0.0))));
     // Planners are immutable and Sync: one serves every UAV.
-    let planner = build_planner(settings.method, &planner_config(settings, swarm_objective))
-        .map_err(|source| PipelineError::PlannerConfig {
-            kind: settings.method,
-            source,
-        })?;
-    let hint = rescue_hint(settings.method, swarm_objective);
+    let config = planner_config(settings, swarm_objective);
+    let config_error = |source| PipelineError::PlannerConfig {
+        kind: settings.method,
+        source,
+    };
+    let main = build_planner(settings.method, &config).map_err(config_error)?;
+    let seeded = if settings.method.is_swarm() {
+        let mut seeded_config = config.clone();
+        seeded_config.swarm.reference_seed = true;
+        Some(build_planner(settings.method, &seeded_config).map_err(config_error)?)
+    } else {
+        None
+    };
+    let area = scenario.area();
+    let planners = Planners {
+        main,
+        seeded,
+        hint: rescue_hint(settings.method, swarm_objective),
+        area: Aabb::from_points(area.min, area.max),
+        deadline,
+    };
     // Collect every outcome first so that the error reported is the first UAV's in scenario
     // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
     scenario
         .uavs()
         .par_iter()
         .map(|uav| {
-            let planned = plan_uav(scenario, planner.as_ref(), uav, hint);
+            let planned = plan_uav(scenario, &planners, uav);
             observer(Progress::UavPlanned {
                 uav_id: &uav.uav_id,
                 ok: planned.is_ok(),
@@ -104,29 +143,71 @@ fn rescue_hint(kind: PlannerKind, objective: PathObjective) -> &'static str {
     }
 }
 
-/// Plans one UAV: waypoints with the planner, then the flyable chain through them.
+/// Plans one UAV: the direct Dubins path when it is threat free; otherwise waypoints with
+/// the planner and the flyable chain through them; when that chain is not threat free (an
+/// approximate result, an exhausted RRT budget, a smoothed path entering a threat), a
+/// swarm run seeded with the reference path, then the reference path itself.
 fn plan_uav(
     scenario: &ValidScenario,
-    planner: &dyn Planner,
+    planners: &Planners,
     uav: &ValidUav,
-    hint: &'static str,
 ) -> Result<UavPath, PipelineError> {
-    let name = planner.name().to_owned();
     let r_max_m = uav.r_max_m();
-    let request = PlanRequest::new(uav.start, uav.goal, uav.threat_field(), r_max_m);
-    let mut rng = derive_rng(scenario.planner().seed, uav.index as u64);
+    let request = PlanRequest::new(uav.start, uav.goal, uav.threat_field(), r_max_m)
+        .with_area(planners.area)
+        .with_deadline(planners.deadline);
+    let finish = |planner: String, stats: PlanStats, flyable: FlyablePath| UavPath {
+        uav_id: uav.uav_id.clone(),
+        planner,
+        stats,
+        polyline_length_m: path::polyline_length_m(&flyable.waypoints),
+        waypoints: flyable.waypoints,
+        chain: flyable.chain,
+        r_max_m,
+    };
+    if let Some(flyable) = rescue::direct(&request) {
+        let mut stats = no_search_stats();
+        stats.length_m = flyable.waypoints[0].distance(flyable.waypoints[1]);
+        stats.nodes = 2;
+        return Ok(finish("Direct".to_owned(), stats, flyable));
+    }
+    let planner = planners.main.as_ref();
+    let name = planner.name().to_owned();
+    let seed = scenario.planner().seed;
     let outcome = planner
-        .plan(&request, &mut rng)
+        .plan(&request, &mut derive_rng(seed, uav.index as u64))
         .map_err(|source| PipelineError::Planner {
             uav_id: uav.uav_id.clone(),
             planner: name.clone(),
             source,
         })?;
     let pruning = scenario.planner().method.waypoint_pruning();
-    let flyable = flyable_path(&request, &outcome, pruning).map_err(|e| match e {
+    let error = match flyable_path(&request, &outcome, pruning) {
+        Ok(flyable) => return Ok(finish(name, outcome.stats, flyable)),
+        Err(e) => e,
+    };
+    if rescuable(&error) {
+        if let Some(seeded) = &planners.seeded
+            && let Ok(again) = seeded.plan(&request, &mut derive_rng(seed, uav.index as u64))
+            && let Ok(flyable) = flyable_path(&request, &again, pruning)
+        {
+            return Ok(finish(
+                format!("{name} + reference seed"),
+                again.stats,
+                flyable,
+            ));
+        }
+        if let Some(flyable) = rescue::reference_fallback(&request) {
+            let mut stats = outcome.stats.clone();
+            stats.length_m = path::polyline_length_m(&flyable.waypoints);
+            stats.nodes = flyable.waypoints.len();
+            return Ok(finish("Reference".to_owned(), stats, flyable));
+        }
+    }
+    Err(match error {
         FlyableError::NoPath { status } => PipelineError::NoPath {
             uav_id: uav.uav_id.clone(),
-            planner: name.clone(),
+            planner: name,
             status,
         },
         FlyableError::EntersThreat {
@@ -136,20 +217,42 @@ fn plan_uav(
             uav_id: uav.uav_id.clone(),
             radius_m,
             exposure_m,
-            hint,
+            hint: planners.hint,
         },
         source => PipelineError::Path {
             uav_id: uav.uav_id.clone(),
             source,
         },
-    })?;
-    Ok(UavPath {
-        uav_id: uav.uav_id.clone(),
-        planner: name,
-        stats: outcome.stats,
-        polyline_length_m: path::polyline_length_m(&flyable.waypoints),
-        waypoints: flyable.waypoints,
-        chain: flyable.chain,
-        r_max_m,
     })
+}
+
+/// The planner's result is not flyable but a threat-free route may still exist: an
+/// approximate result, an exhausted budget or a smoothed path entering a threat (not a
+/// start or goal inside a threat, nor a proved disconnection).
+fn rescuable(error: &FlyableError) -> bool {
+    match error {
+        FlyableError::NoPath { status } => matches!(
+            status,
+            PlanStatus::Approximate { .. }
+                | PlanStatus::Infeasible {
+                    reason: InfeasibleReason::BudgetExhausted { .. }
+                }
+        ),
+        FlyableError::EntersThreat { .. } => true,
+        _ => false,
+    }
+}
+
+/// Statistics with everything zero (no search ran).
+fn no_search_stats() -> PlanStats {
+    PlanStats {
+        length_m: 0.0,
+        nodes: 0,
+        tree_size: 0,
+        evaluations: 0,
+        iterations: 0,
+        elapsed: std::time::Duration::ZERO,
+        best_cost_history: Vec::new(),
+        stopped_by: None,
+    }
 }

@@ -206,6 +206,7 @@ fn uav_report(
             tree_size: path.stats.tree_size,
             evaluations: path.stats.evaluations,
             iterations: path.stats.iterations,
+            deadline_reached: path.stats.deadline_reached(),
             best_fitness_per_iteration: path
                 .stats
                 .best_cost_history

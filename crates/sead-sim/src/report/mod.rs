@@ -393,6 +393,10 @@ pub struct UavStatistics {
     pub evaluations: u64,
     /// Swarm iterations, or RRT samples drawn.
     pub iterations: usize,
+    /// The planning deadline (`planner.deadline_s`, `--deadline-s`) cut this UAV's search
+    /// short: its path is the best found by then (absent when it did not).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub deadline_reached: bool,
     /// Best fitness after the initialisation and after each iteration of the winning swarm
     /// run (metres: path length plus threat penalty); empty for the RRT family; `null`
     /// where no finite fitness was found yet.

@@ -181,7 +181,12 @@ pub struct RendezvousSpec {
     pub attack_heading_rad: Option<f64>,
 }
 
-/// Path planner settings. Defaults follow the paper's Sec. 6.1 experiment.
+/// Path planner settings. The swarm defaults follow the paper's Sec. 6.1 experiment
+/// (population 200, 100 iterations); the RRT family's defaults are ones that succeed on
+/// fields of the paper's size ([`RrtSettings`]).
+///
+/// Stop rule: `iterations` (or `rrt.iterations`), `evaluations` and `deadline_s`, the first
+/// reached wins. Only `deadline_s` makes a plan depend on the machine.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerSettings {
@@ -195,6 +200,16 @@ pub struct PlannerSettings {
     pub iterations: u32,
     /// Master seed of every random stream (default 1). Same seed, same result.
     pub seed: u64,
+    /// Cost evaluations of one swarm run, or exact edge checks of one RRT search, at most
+    /// per UAV (default none; >= 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub evaluations: Option<u64>,
+    /// Planning deadline, seconds of wall time from the start of the planning stage
+    /// (default none; finite, >= 0): every planner stops there and returns its best so far,
+    /// and the report marks the UAVs it cut short. The one setting that makes a plan depend
+    /// on the machine's speed and load.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub deadline_s: Option<f64>,
     /// RRT-family settings (used by `Rrt`, `Berrt`, `SasRrt`, `RrtStar`).
     pub rrt: RrtSettings,
 }
@@ -207,32 +222,42 @@ impl Default for PlannerSettings {
             population: 200,
             iterations: 100,
             seed: 1,
+            evaluations: None,
+            deadline_s: None,
             rrt: RrtSettings::default(),
         }
     }
 }
 
-/// RRT-family settings. Defaults are the paper's Sec. 6.1 values.
+/// RRT-family settings. The defaults succeed on fields of the paper's size (40 km across,
+/// threats a few km wide): 1 km steps (SAS-RRT 1-2 km), 3 000 iterations, 1 km goal
+/// tolerance, RRT* rewiring up to 3 km. The paper's Sec. 6.1 values (0.15 km steps,
+/// SAS-RRT 0.15-0.3 km, 500 iterations, 0.2 km tolerance; rewiring 0.45 km) cannot cross
+/// such a field and fail on nearly every run; `paper-table3.ron` writes them out for the
+/// reproduction of Table 3.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct RrtSettings {
-    /// Extension step, metres (default 150; SAS-RRT's minimum step).
+    /// Extension step, metres (default 1000; SAS-RRT's minimum step).
     pub step_m: f64,
-    /// SAS-RRT's maximum step, metres (default 300, >= `step_m`).
+    /// SAS-RRT's maximum step, metres (default 2000, >= `step_m`).
     pub max_step_m: f64,
-    /// Maximum number of iterations (default 500).
+    /// Maximum number of iterations (default 3000).
     pub iterations: u32,
-    /// Goal tolerance ("search accuracy"), metres (default 200).
+    /// Goal tolerance ("search accuracy"), metres (default 1000).
     pub goal_tolerance_m: f64,
+    /// RRT*'s largest rewiring radius, metres (default 3000).
+    pub rewire_radius_m: f64,
 }
 
 impl Default for RrtSettings {
     fn default() -> Self {
         Self {
-            step_m: 150.0,
-            max_step_m: 300.0,
-            iterations: 500,
-            goal_tolerance_m: 200.0,
+            step_m: 1_000.0,
+            max_step_m: 2_000.0,
+            iterations: 3_000,
+            goal_tolerance_m: 1_000.0,
+            rewire_radius_m: 3_000.0,
         }
     }
 }

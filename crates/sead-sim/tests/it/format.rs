@@ -35,12 +35,14 @@ fn omitted_sections_take_their_documented_defaults() {
     assert_eq!(
         p.rrt,
         RrtSettings {
-            step_m: 150.0,
-            max_step_m: 300.0,
-            iterations: 500,
-            goal_tolerance_m: 200.0
+            step_m: 1_000.0,
+            max_step_m: 2_000.0,
+            iterations: 3_000,
+            goal_tolerance_m: 1_000.0,
+            rewire_radius_m: 3_000.0,
         }
     );
+    assert_eq!((p.evaluations, p.deadline_s), (None, None));
     assert_eq!(*p, PlannerSettings::default());
 }
 
@@ -68,7 +70,7 @@ fn partial_planner_settings_keep_the_other_defaults() {
     assert_eq!(s.planner.method, PlannerKind::SasRrt);
     assert_eq!(s.planner.population, 200);
     assert_eq!(s.planner.rrt.max_step_m, 400.0);
-    assert_eq!(s.planner.rrt.step_m, 150.0);
+    assert_eq!(s.planner.rrt.step_m, 1_000.0);
 }
 
 #[test]

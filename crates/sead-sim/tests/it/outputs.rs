@@ -211,8 +211,24 @@ fn each_exit_code_has_a_case() {
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("cannot read"));
     assert_eq!(sead(&["plan", "--planner", "astar"]).status.code(), Some(2));
-    // 3: no feasible plan (an RRT with 3 iterations cannot cross 50 km).
-    let table3 = fixtures_dir().join("scenarios/paper-table3.ron");
+    // 3: no feasible plan: a ring of overlapping discs walls the goal in (an RRT with 3
+    // iterations gives up, and the reference fallback finds no way in either).
+    let ring: String = (0..16)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 16.0;
+            format!(
+                "        Circle(center_m: ({:.1}, {:.1}), radius_m: 600.0),\n",
+                38_000.0 + 1_500.0 * a.cos(),
+                38_000.0 + 1_500.0 * a.sin()
+            )
+        })
+        .collect();
+    let walled = std::fs::read_to_string(fixtures_dir().join("scenarios/paper-table3.ron"))
+        .unwrap()
+        .replacen("    threats: [\n", &format!("    threats: [\n{ring}"), 1);
+    std::fs::create_dir_all(&dir).unwrap();
+    let table3 = dir.join("walled-goal.ron");
+    std::fs::write(&table3, walled).unwrap();
     let out = sead(&[
         "plan",
         table3.to_str().unwrap(),

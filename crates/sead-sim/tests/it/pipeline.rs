@@ -1,7 +1,7 @@
 //! The whole mission pipeline on the paper scenarios.
 
 use sead_geom::Primitive;
-use sead_ppg::{InfeasibleReason, PathObjective, PlanStatus};
+use sead_ppg::PathObjective;
 use sead_sim::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
 use sead_sim::scenario::{self, PlannerKind, ValidScenario};
 
@@ -94,36 +94,24 @@ fn ipso_planner_also_gives_a_verified_mission() {
 }
 
 #[test]
-fn the_paper_polyline_objective_is_reported_when_smoothing_enters_a_threat() {
+fn a_smoothed_path_entering_a_threat_is_rescued_by_the_reference() {
     // With the paper's polyline fitness the smoothed path of U1 (seed 1) enters a threat in
-    // this scenario; the pipeline must say so, naming the UAV, rather than fly it.
+    // this scenario; the pipeline then reruns the swarm seeded with the reference path, or
+    // flies the reference path, and the mission is verified, the same on two threads.
     let options = PipelineOptions {
         swarm_objective: PathObjective::Polyline,
         ..PipelineOptions::default()
     };
-    let two_threads = in_pool(2, || plan_mission(&paper(), &options));
-    match plan_mission(&paper(), &options) {
-        Err(e @ PipelineError::SmoothedPathEntersThreat { .. }) => {
-            let PipelineError::SmoothedPathEntersThreat {
-                uav_id, exposure_m, ..
-            } = &e
-            else {
-                unreachable!()
-            };
-            assert_eq!(uav_id, "U1", "the first failing UAV in scenario order");
-            // The hint fits the case: a swarm planner already, so drop the polyline objective.
-            let text = e.to_string();
-            assert!(text.contains("drop --polyline-objective"), "{text}");
-            assert!(!text.contains("try a swarm planner"), "{text}");
-            assert!(*exposure_m > 0.0);
-            assert!(
-                matches!(two_threads, Err(PipelineError::SmoothedPathEntersThreat { uav_id: ref u, .. }) if u == "U1"),
-                "same error on two threads"
-            );
-        }
-        Ok(plan) => panic!("expected the smoothed path to enter a threat:\n{plan}"),
-        Err(e) => panic!("unexpected error {e}"),
-    }
+    let plan = plan_mission(&paper(), &options).unwrap();
+    assert!(plan.verified(), "{plan}");
+    let u1 = &plan.paths[0];
+    assert!(
+        u1.planner == "IBats-PPG + reference seed" || u1.planner == "Reference",
+        "{}",
+        u1.planner
+    );
+    let two_threads = in_pool(2, || plan_mission(&paper(), &options)).unwrap();
+    assert_eq!(fingerprint(&plan), fingerprint(&two_threads));
 }
 
 #[test]
@@ -142,24 +130,63 @@ fn bad_simulation_step_is_a_typed_error() {
 }
 
 #[test]
-fn an_rrt_out_of_budget_reports_its_typed_status() {
+fn an_rrt_out_of_budget_falls_back_to_the_reference() {
     let mut s = scenario::paper_sead().unwrap();
     s.planner.method = PlannerKind::Rrt;
     s.planner.rrt.iterations = 1;
-    match plan_mission(&s.validate().unwrap(), &PipelineOptions::default()) {
-        Err(PipelineError::NoPath {
-            uav_id,
-            planner,
-            status:
-                PlanStatus::Infeasible {
-                    reason: InfeasibleReason::BudgetExhausted { iterations, .. },
-                },
-        }) => {
-            assert_eq!(uav_id, "U1");
-            assert_eq!(planner, "RRT");
-            assert_eq!(iterations, 1);
-        }
-        Ok(plan) => panic!("one sample cannot reach the goal:\n{plan}"),
-        Err(e) => panic!("unexpected error {e}"),
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(plan.verified(), "{plan}");
+    for p in &plan.paths {
+        assert!(
+            p.planner == "Reference" || p.planner == "Direct",
+            "{}: {}",
+            p.uav_id,
+            p.planner
+        );
     }
+}
+
+#[test]
+fn a_passed_deadline_still_gives_a_verified_plan_marked_as_cut_short() {
+    let mut s = scenario::paper_sead().unwrap();
+    s.planner.deadline_s = Some(0.0);
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(plan.verified(), "{plan}");
+    assert!(plan.paths.iter().any(|p| p.stats.deadline_reached()));
+    let text = plan.to_string();
+    assert!(text.contains("Planning deadline reached"), "{text}");
+}
+
+#[test]
+fn a_threat_free_direct_path_is_flown_without_a_search() {
+    let mut s = scenario::paper_sead().unwrap();
+    s.threats.clear();
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(plan.verified(), "{plan}");
+    for p in &plan.paths {
+        assert_eq!(p.planner, "Direct", "{}", p.uav_id);
+        assert_eq!(p.waypoints.len(), 2);
+        assert_eq!(p.stats.evaluations, 0);
+    }
+}
+
+#[test]
+fn kilometre_coordinates_in_metre_fields_draw_a_warning() {
+    assert!(paper().unit_warnings().is_empty());
+    let mut s = scenario::paper_sead().unwrap();
+    s.area.max_m = [40.0, 40.0];
+    for u in &mut s.uavs {
+        u.start.position_m = [u.start.position_m[0] / 1e3, u.start.position_m[1] / 1e3];
+    }
+    for t in &mut s.targets {
+        t.position_m = [t.position_m[0] / 1e3, t.position_m[1] / 1e3];
+        t.attack_radius_m /= 1e3;
+        for r in &mut t.rendezvous {
+            r.position_m = [r.position_m[0] / 1e3, r.position_m[1] / 1e3];
+        }
+    }
+    s.threats.clear();
+    let warnings = s.validate().unwrap().unit_warnings();
+    assert_eq!(warnings.len(), 1);
+    assert!(warnings[0].contains("kilometres"), "{}", warnings[0]);
 }

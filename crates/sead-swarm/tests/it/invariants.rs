@@ -306,3 +306,44 @@ fn infinite_costs_are_allowed() {
         );
     }
 }
+
+/// A passed deadline stops a run after the initialisation with the best so far; a far one
+/// changes nothing (the deadline never feeds the method's coefficients); a deadline alone
+/// bounds a run; the earliest of two deadlines wins.
+#[test]
+fn deadline_stops_with_the_best_so_far_and_never_changes_a_result() {
+    use sead_swarm::Deadline;
+    use std::time::Duration;
+    let problem = TestFunction::Rastrigin.problem(3).unwrap();
+    let ipso = ImprovedPsoParams {
+        population: 12,
+        ..Default::default()
+    }
+    .check()
+    .unwrap();
+    let passed = StopRules::iterations(1_000).with_deadline(Some(Deadline::after(Duration::ZERO)));
+    let r = minimize(&problem, &ipso, &passed, &mut rng_from_seed(9)).unwrap();
+    assert_eq!(r.stop_reason, StopReason::Deadline);
+    assert_eq!(r.iterations, 0);
+    assert_eq!(r.evaluations, 12);
+    assert!(r.best_cost.is_finite());
+
+    let plain = StopRules::iterations(50);
+    let far = plain
+        .clone()
+        .with_deadline(Some(Deadline::after(Duration::from_secs(3_600))));
+    let a = minimize(&problem, &ipso, &plain, &mut rng_from_seed(9)).unwrap();
+    let b = minimize(&problem, &ipso, &far, &mut rng_from_seed(9)).unwrap();
+    assert_eq!(a, b);
+
+    let alone =
+        StopRules::default().with_deadline(Some(Deadline::after(Duration::from_millis(20))));
+    assert!(alone.is_bounded());
+    let r = minimize(&problem, &ipso, &alone, &mut rng_from_seed(9)).unwrap();
+    assert_eq!(r.stop_reason, StopReason::Deadline);
+
+    let near = Deadline::after(Duration::from_millis(1));
+    let later = Deadline::after(Duration::from_secs(60));
+    assert_eq!(Deadline::earliest(Some(later), Some(near)), Some(near));
+    assert_eq!(Deadline::earliest(None, Some(later)), Some(later));
+}

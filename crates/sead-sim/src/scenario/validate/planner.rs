@@ -27,6 +27,17 @@ pub(super) fn check_planner(s: &Scenario, cx: &mut Checker<'_>) {
         p.rrt.goal_tolerance_m,
         "m",
     );
+    cx.positive(
+        "planner.rrt.rewire_radius_m".into(),
+        p.rrt.rewire_radius_m,
+        "m",
+    );
+    if let Some(e) = p.evaluations {
+        cx.at_least("planner.evaluations", e, 1);
+    }
+    if let Some(d) = p.deadline_s {
+        cx.non_negative("planner.deadline_s".into(), d, "s");
+    }
 }
 
 /// Checks the arrival offsets (finite, >= 0, known UAVs) and returns each UAV's offset,

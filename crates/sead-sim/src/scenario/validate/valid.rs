@@ -203,6 +203,38 @@ impl ValidScenario {
         &self.planner
     }
 
+    /// Warnings about values that are valid but look wrong: today, coordinates that look
+    /// like kilometres in metre fields (an area under 100 m on both sides while a UAV's
+    /// turn radius `v_max / omega` is at least a tenth of it or its speed is metre-sized,
+    /// at least 1 m/s). Empty for a plausible scenario.
+    ///
+    /// ```
+    /// let s = sead_sim::scenario::paper_sead()?.validate()?;
+    /// assert!(s.unit_warnings().is_empty());
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn unit_warnings(&self) -> Vec<String> {
+        let (w, h) = (self.area.width_m(), self.area.height_m());
+        if w.max(h) >= 100.0 {
+            return Vec::new();
+        }
+        self.uavs
+            .iter()
+            .filter(|u| u.r_max_m() >= 0.1 * w.max(h) || u.airframe.max_speed_mps() >= 1.0)
+            .take(1)
+            .map(|u| {
+                format!(
+                    "the area is {w} m x {h} m but UAV {} flies at up to {} m/s with a turn \
+                     radius of {:.0} m: are the coordinates in kilometres? Every `_m` field is \
+                     in metres",
+                    u.uav_id,
+                    u.airframe.max_speed_mps(),
+                    u.r_max_m()
+                )
+            })
+            .collect()
+    }
+
     /// The arrival mode (checked: offsets name known UAVs, finite and >= 0).
     pub fn arrival(&self) -> &ArrivalMode {
         &self.arrival
