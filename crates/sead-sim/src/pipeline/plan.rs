@@ -7,7 +7,7 @@ use sead_geom::{Aabb, Point2};
 use sead_ppg::{
     FlyableError, FlyablePath, InfeasibleReason, PathObjective, PlanRequest, PlanStats, PlanStatus,
     Planner, PlannerConfig, PlannerKind, RrtParams, RrtStarParams, SasParams, SwarmPlannerConfig,
-    WaypointCount, build_planner, flyable_path, path,
+    WaypointCount, WaypointPruning, build_planner, flyable_path, path,
 };
 use sead_swarm::{Deadline, derive_rng};
 
@@ -21,9 +21,10 @@ pub struct UavPath {
     /// The UAV.
     pub uav_id: String,
     /// Who made the path: the planner's name; `Direct` when the direct Dubins path from
-    /// start to goal was already threat free (no search); the planner's name with
-    /// `+ reference seed` when its first result was not flyable and a run seeded with the
-    /// exact reference path was; `Reference` when the reference path was the fallback.
+    /// start to goal was already threat free (no search); a swarm planner's name (the
+    /// scenario's, or IBats-PPG for the RRT family) with `+ reference seed` when the
+    /// planner's result was not flyable and a swarm run seeded with the exact reference
+    /// path was; `Reference` when the reference path was the fallback.
     pub planner: String,
     /// The planner's statistics.
     pub stats: PlanStats,
@@ -70,11 +71,11 @@ pub fn planner_config(settings: &PlannerSettings, swarm_objective: PathObjective
     }
 }
 
-/// The planners of the planning stage: the scenario's, and for a swarm planner the same
-/// planner seeding one individual with the reference path (the first rescue).
+/// The planners of the planning stage: the scenario's, and the swarm planner seeding one
+/// individual with the reference path (the first rescue).
 struct Planners {
     main: Box<dyn Planner>,
-    seeded: Option<Box<dyn Planner>>,
+    seeded: Box<dyn Planner>,
     hint: &'static str,
     area: Aabb,
     deadline: Option<Deadline>,
@@ -98,13 +99,16 @@ pub(super) fn plan_paths(
         source,
     };
     let main = build_planner(settings.method, &config).map_err(config_error)?;
-    let seeded = if settings.method.is_swarm() {
-        let mut seeded_config = config.clone();
-        seeded_config.swarm.reference_seed = true;
-        Some(build_planner(settings.method, &seeded_config).map_err(config_error)?)
+    // The first rescue: the scenario's swarm planner, or IBats-PPG for the RRT family (it
+    // optimises the smoothed path), seeding one individual with the reference path.
+    let seeded_kind = if settings.method.is_swarm() {
+        settings.method
     } else {
-        None
+        PlannerKind::IbatsPpg
     };
+    let mut seeded_config = config.clone();
+    seeded_config.swarm.reference_seed = true;
+    let seeded = build_planner(seeded_kind, &seeded_config).map_err(config_error)?;
     let area = scenario.area();
     let planners = Planners {
         main,
@@ -187,15 +191,12 @@ fn plan_uav(
         Err(e) => e,
     };
     if rescuable(&error) {
-        if let Some(seeded) = &planners.seeded
-            && let Ok(again) = seeded.plan(&request, &mut derive_rng(seed, uav.index as u64))
-            && let Ok(flyable) = flyable_path(&request, &again, pruning)
+        let seeded = planners.seeded.as_ref();
+        if let Ok(again) = seeded.plan(&request, &mut derive_rng(seed, uav.index as u64))
+            && let Ok(flyable) = flyable_path(&request, &again, WaypointPruning::Keep)
         {
-            return Ok(finish(
-                format!("{name} + reference seed"),
-                again.stats,
-                flyable,
-            ));
+            let seeded_name = format!("{} + reference seed", seeded.name());
+            return Ok(finish(seeded_name, again.stats, flyable));
         }
         if let Some(flyable) = rescue::reference_fallback(&request) {
             let mut stats = outcome.stats.clone();

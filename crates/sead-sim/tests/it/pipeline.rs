@@ -130,7 +130,7 @@ fn bad_simulation_step_is_a_typed_error() {
 }
 
 #[test]
-fn an_rrt_out_of_budget_falls_back_to_the_reference() {
+fn an_rrt_out_of_budget_is_rescued_by_the_reference() {
     let mut s = scenario::paper_sead().unwrap();
     s.planner.method = PlannerKind::Rrt;
     s.planner.rrt.iterations = 1;
@@ -138,7 +138,7 @@ fn an_rrt_out_of_budget_falls_back_to_the_reference() {
     assert!(plan.verified(), "{plan}");
     for p in &plan.paths {
         assert!(
-            p.planner == "Reference" || p.planner == "Direct",
+            ["Reference", "Direct", "IBats-PPG + reference seed"].contains(&p.planner.as_str()),
             "{}: {}",
             p.uav_id,
             p.planner
