@@ -44,6 +44,7 @@ pub fn run(_args: Args) -> anyhow::Result<()> {
     println!("\n==> golden outputs");
     crate::golden::run(crate::golden::Args { bless: false })?;
     crate::slurm::run(crate::slurm::Args::default())?;
+    crate::loaders::run_task(crate::loaders::Args {})?;
     println!("\nci: all steps passed");
     Ok(())
 }

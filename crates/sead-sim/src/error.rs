@@ -174,14 +174,14 @@ pub enum ProblemKind {
         /// Upper speed, m/s.
         v_max_mps: f64,
     },
-    /// A heading is missing: give `<name>_deg` or `<name>_rad`.
-    #[error("no heading: give {name}_deg or {name}_rad")]
+    /// A heading is missing: give `<name>_deg`, `<name>_rad` or `<name>_compass_deg`.
+    #[error("no heading: give {name}_deg, {name}_rad or {name}_compass_deg")]
     HeadingMissing {
         /// The heading's base name (`heading`, `attack_heading`).
         name: &'static str,
     },
-    /// A heading is given twice, in degrees and in radians.
-    #[error("heading given twice: give only one of {name}_deg and {name}_rad")]
+    /// A heading is given more than once (two of degrees, radians, compass degrees).
+    #[error("heading given twice: give only one of {name}_deg, {name}_rad and {name}_compass_deg")]
     HeadingTwice {
         /// The heading's base name.
         name: &'static str,
@@ -271,6 +271,23 @@ pub enum ProblemKind {
         min_y_m: f64,
         /// Area upper y, metres.
         max_y_m: f64,
+    },
+    /// Two UAVs reach rendezvous points closer than the scenario's separation at the same
+    /// time.
+    #[error(
+        "the rendezvous points of UAVs {uav_a:?} and {uav_b:?} are {distance_m:.1} m apart, \
+         closer than the separation {separation_m} m (both are reached at the same time; \
+         move one, or lower separation_m)"
+    )]
+    RendezvousTooClose {
+        /// The UAV whose point is reported (later in the file).
+        uav_a: String,
+        /// The other UAV.
+        uav_b: String,
+        /// Distance between the two points, metres.
+        distance_m: f64,
+        /// The scenario's separation, metres.
+        separation_m: f64,
     },
     /// A rendezvous point is farther from its target than the attack radius.
     #[error(

@@ -81,12 +81,16 @@ struct Planners {
     deadline: Option<Deadline>,
 }
 
-/// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]).
+/// Plans every UAV in parallel against its threat field ([`ValidUav::threat_field`]): one
+/// result per UAV, in scenario order (a UAV's failure does not stop the others).
+///
+/// # Errors
+/// [`PipelineError::PlannerConfig`] when the planner rejects its settings.
 pub(super) fn plan_paths(
     scenario: &ValidScenario,
     swarm_objective: PathObjective,
     observer: &(dyn Fn(Progress<'_>) + Sync),
-) -> Result<Vec<UavPath>, PipelineError> {
+) -> Result<Vec<Result<UavPath, PipelineError>>, PipelineError> {
     let settings = scenario.planner();
     // The deadline counts from the start of the planning stage.
     let deadline = settings
@@ -117,9 +121,8 @@ pub(super) fn plan_paths(
         area: Aabb::from_points(area.min, area.max),
         deadline,
     };
-    // Collect every outcome first so that the error reported is the first UAV's in scenario
-    // order, whatever the thread count (rayon's short-circuit would pick any failing UAV).
-    scenario
+    // Every outcome, in scenario order whatever the thread count.
+    Ok(scenario
         .uavs()
         .par_iter()
         .map(|uav| {
@@ -130,9 +133,7 @@ pub(super) fn plan_paths(
             });
             planned
         })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .collect()
+        .collect())
 }
 
 /// What to try when the smoothed path through a planner's waypoints enters a threat.

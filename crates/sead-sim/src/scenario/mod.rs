@@ -45,6 +45,15 @@ pub const PAPER_TABLE3_RON: &str = include_str!("../../scenarios/paper-table3.ro
 /// The origin name used in messages for [`PAPER_TABLE3_RON`].
 pub const PAPER_TABLE3_NAME: &str = "<embedded>/paper-table3.ron";
 
+/// The separation of a scenario that gives none, metres: about four wingspans of a
+/// tactical UAV plus the position error of a GNSS autopilot, well under a turn radius.
+pub const DEFAULT_SEPARATION_M: f64 = 100.0;
+
+/// The safety radius of a UAV when neither it nor the scenario gives one, metres: none,
+/// as in the paper (its threat regions already are the danger zones); the smallest
+/// clearance of every flight is reported so that a path skimming a threat is visible.
+pub const DEFAULT_SAFETY_RADIUS_M: f64 = 0.0;
+
 /// One SEAD mission as written in a scenario file (paper Sec. 2.1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -59,6 +68,10 @@ pub struct Scenario {
     /// Geodetic origin of the local frame (the point `(0, 0)`), used only by exports.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub origin: Option<GeoOrigin>,
+    /// Cruise altitude of every UAV that gives none, metres above its home (take-off)
+    /// position; used only by exports. Default [`DEFAULT_ALTITUDE_M`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub default_altitude_m: Option<f64>,
     /// The UAVs (paper Sec. 2.4).
     pub uavs: Vec<UavSpec>,
     /// The targets with their rendezvous points (paper Sec. 2.2, Table 7).
@@ -72,6 +85,15 @@ pub struct Scenario {
     /// When the UAVs must arrive; simultaneous by default (the paper).
     #[serde(default)]
     pub arrival: ArrivalMode,
+    /// The distance every pair of UAVs keeps while both fly, metres (>= 0; default
+    /// [`DEFAULT_SEPARATION_M`], 100 m). Verification measures every pair's closest approach
+    /// with a certified bound; the planner changes speed profiles to keep it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub separation_m: Option<f64>,
+    /// The safety radius of every UAV that does not give its own `safety_radius_m`, metres
+    /// (>= 0; default [`DEFAULT_SAFETY_RADIUS_M`], 0 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub safety_radius_m: Option<f64>,
     /// Where this scenario was read from (not part of the file).
     #[serde(skip)]
     #[schemars(skip)]
@@ -131,13 +153,32 @@ pub struct UavSpec {
     /// Maximum turn rate omega, radians per second (> 0); the turn radius at speed `v` is
     /// `v / omega` (paper Eq. (2)).
     pub turn_rate_radps: f64,
-    /// Extra clearance kept from every threat, metres (>= 0; default none).
+    /// Extra clearance kept from every threat, metres (>= 0; default the scenario's
+    /// `safety_radius_m`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub safety_radius_m: Option<f64>,
+    /// Cruise altitude, metres above home (> 0); used only by exports. Default: the
+    /// scenario's `default_altitude_m`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub altitude_m: Option<f64>,
 }
 
-/// A start pose. Give the heading exactly once, in degrees or in radians, counter-clockwise
-/// from +x (east).
+/// The cruise altitude of a UAV that gives none when the scenario gives no
+/// `default_altitude_m` either, metres above home.
+pub const DEFAULT_ALTITUDE_M: f64 = 100.0;
+
+impl Scenario {
+    /// The cruise altitude of `uav`, metres above home: its own, else the scenario's
+    /// default, else [`DEFAULT_ALTITUDE_M`].
+    pub fn altitude_m(&self, uav: &UavSpec) -> f64 {
+        uav.altitude_m
+            .or(self.default_altitude_m)
+            .unwrap_or(DEFAULT_ALTITUDE_M)
+    }
+}
+
+/// A start pose. Give the heading exactly once: in degrees or in radians counter-clockwise
+/// from +x (east), or in compass degrees (clockwise from north).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StartSpec {
@@ -149,6 +190,9 @@ pub struct StartSpec {
     /// Start heading, radians counter-clockwise from +x.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub heading_rad: Option<f64>,
+    /// Start heading, compass degrees: clockwise from north (90 is east).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading_compass_deg: Option<f64>,
 }
 
 /// A target and its rendezvous points (paper Sec. 2.2, Table 7).
@@ -179,6 +223,9 @@ pub struct RendezvousSpec {
     /// Terminal attack heading, radians counter-clockwise from +x.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub attack_heading_rad: Option<f64>,
+    /// Terminal attack heading, compass degrees: clockwise from north.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub attack_heading_compass_deg: Option<f64>,
 }
 
 /// Path planner settings. The swarm defaults follow the paper's Sec. 6.1 experiment

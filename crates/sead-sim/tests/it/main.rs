@@ -5,6 +5,8 @@
 
 mod bounds;
 mod charts;
+#[cfg(feature = "cli")]
+mod export;
 // The `sead` binary is built only with the `cli` feature (on by default).
 #[cfg(feature = "cli")]
 mod cli;
@@ -17,6 +19,9 @@ mod pipeline;
 mod props;
 mod raster;
 mod report;
+#[cfg(feature = "cli")]
+mod safety;
+mod separation;
 mod study;
 
 use std::path::PathBuf;

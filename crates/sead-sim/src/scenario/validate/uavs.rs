@@ -7,7 +7,7 @@ use sead_dubins::Airframe;
 use sead_geom::{Pose2, Threat};
 
 use super::ValidArea;
-use super::checker::Checker;
+use super::checker::{Checker, HeadingFields};
 use super::threats::check_outside_threats;
 use crate::error::ProblemKind;
 use crate::scenario::Scenario;
@@ -75,7 +75,7 @@ pub(super) struct UavDraft {
     pub(super) start: Option<Pose2>,
     /// Speed range and turn rate, when both checked.
     pub(super) airframe: Option<Airframe>,
-    /// Safety radius, metres (0 when the file gives none).
+    /// Safety radius, metres (the scenario's default when the UAV gives none).
     pub(super) safety_radius_m: Option<f64>,
     /// Its rendezvous point, set by the target step.
     pub(super) assignment: Option<Assignment>,
@@ -114,9 +114,15 @@ pub(super) fn check_uavs(
         let heading = cx.heading(
             &format!("{path}.start"),
             "heading",
-            u.start.heading_deg,
-            u.start.heading_rad,
+            HeadingFields {
+                deg: u.start.heading_deg,
+                rad: u.start.heading_rad,
+                compass_deg: u.start.heading_compass_deg,
+            },
         );
+        if let Some(altitude_m) = u.altitude_m {
+            cx.positive(format!("{path}.altitude_m"), altitude_m, "m");
+        }
         let speed = check_speed_range(cx, &path, u.speed_range_mps);
         let turn_rate_radps = cx.positive(
             format!("{path}.turn_rate_radps"),
@@ -125,7 +131,7 @@ pub(super) fn check_uavs(
         );
         let safety_radius_m = match u.safety_radius_m {
             Some(r) => cx.non_negative(format!("{path}.safety_radius_m"), r, "m"),
-            None => Some(0.0),
+            None => Some(super::safety::default_safety_radius_m(s)),
         };
         // Both parts checked as Airframe::new checks them, so it cannot fail here.
         let airframe = speed
