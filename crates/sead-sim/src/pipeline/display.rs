@@ -56,6 +56,20 @@ impl fmt::Display for MissionPlan {
         }
         timing_table(f, &self.schedule)?;
         writeln!(f)?;
+        let cut: Vec<&str> = self
+            .paths
+            .iter()
+            .filter(|p| p.stats.deadline_reached())
+            .map(|p| p.uav_id.as_str())
+            .collect();
+        if !cut.is_empty() {
+            writeln!(
+                f,
+                "Planning deadline reached: the paths of {} are the best found by then.",
+                cut.join(", ")
+            )?;
+            writeln!(f)?;
+        }
         self.fmt_simulation(f)?;
         self.fmt_separation(f)?;
         for failure in &self.failures {

@@ -27,6 +27,7 @@
 
 mod display;
 mod plan;
+mod rescue;
 mod separate;
 mod simulate;
 mod verify;

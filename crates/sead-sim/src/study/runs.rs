@@ -358,6 +358,7 @@ pub fn execute_run(list: &RunList, spec: RunSpec) -> RunRecord {
         planner: Some(spec.planner),
         population: list.settings.population,
         iterations: list.settings.iterations,
+        deadline_s: None,
     }
     .apply(&mut scenario.planner);
     let options = PipelineOptions {
