@@ -25,8 +25,8 @@ use std::time::Instant;
 use sead_ppg::PlannerKind;
 
 use crate::ValidationErrors;
-use crate::feasibility::check_feasibility;
 use crate::error::{Problem, ProblemKind};
+use crate::feasibility::check_feasibility;
 use crate::map::map_svg;
 use crate::outputs::{OutputFile, charts, data_files, geodetic_exports};
 use crate::pipeline::{

@@ -14,8 +14,8 @@ use std::process::ExitCode;
 
 use miette::{LabeledSpan, Report};
 use sead_sim::bounds::dubins_bounds;
-use sead_sim::feasibility::{Severity, check_feasibility};
 use sead_sim::error::MAX_REPORTED_PROBLEMS;
+use sead_sim::feasibility::{Severity, check_feasibility};
 use sead_sim::report::{self, Report as MissionReport};
 use sead_sim::run::pictures;
 use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario, ValidScenario};

@@ -314,6 +314,11 @@ fn the_edges_of_the_limits_plan_and_verify() {
                 assert!(!text.contains("continu"), "{speeds} {turn_rate}: {text}");
                 eprintln!("{speeds} {turn_rate}: {text}");
             }
+            // The feasibility checks may reject an extreme airframe before planning (a turn
+            // radius larger than the area boxes the start in): a clear answer, not a failure.
+            Err(RunError::Infeasible { errors, .. }) => {
+                eprintln!("{speeds} {turn_rate}: infeasible: {}", errors.join("; "));
+            }
             Err(e) => panic!("{speeds} {turn_rate}: {e}"),
         }
     }

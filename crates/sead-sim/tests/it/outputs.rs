@@ -241,7 +241,12 @@ fn each_exit_code_has_a_case() {
         dir.to_str().unwrap(),
     ]);
     assert_eq!(out.status.code(), Some(3), "{}", text(&out.stderr));
-    assert!(text(&out.stderr).contains("found no threat-free path"));
+    // The feasibility checks find the walled-in goal before any planner runs.
+    assert!(
+        text(&out.stderr).contains("cannot be reached from the start"),
+        "{}",
+        text(&out.stderr)
+    );
     // 3 also: two UAVs that no speed profile separates (fixtures/safety, tests/it/safety.rs);
     // and 1: rendezvous points reached at the same time closer than the separation.
     let out = small_plan(&dir, &["--min-separation-m", "5000"], None);
