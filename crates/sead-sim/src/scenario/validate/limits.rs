@@ -142,7 +142,7 @@ pub const TARGETS: CountLimit = CountLimit {
 pub const THREATS: CountLimit = CountLimit {
     field: "threats",
     min: 0,
-    max: 1024,
+    max: 4096,
 };
 /// `targets[].rendezvous`: rendezvous points of one target.
 pub const RENDEZVOUS: CountLimit = CountLimit {
