@@ -3,7 +3,6 @@
 use std::path::{Path, PathBuf};
 
 use sead_sim::export::{ExportError, ExportFormat, export_files};
-use sead_sim::report::Report as MissionReport;
 
 use super::{Failure, error, write_outputs, wrote_line};
 
@@ -46,15 +45,7 @@ pub fn export(
     out: Option<&Path>,
     quiet: bool,
 ) -> Result<(), Failure> {
-    let name = report_path.display().to_string();
-    let text = std::fs::read_to_string(report_path).map_err(|e| {
-        error(&format!("cannot read the report {name}: {e}"));
-        Failure::Io
-    })?;
-    let report = MissionReport::from_json(&text).map_err(|e| {
-        error(&format!("{name}: {e}"));
-        Failure::Invalid
-    })?;
+    let (name, report) = super::read_report(report_path)?;
     let files = export_files(&report, &formats(format)).map_err(|e| {
         match &e {
             ExportError::NoOrigin => error(&format!("{name}: nothing to export: {e}")),

@@ -191,7 +191,9 @@ fn bounds(file: Option<&Path>) -> Result<(), Failure> {
     }
 }
 
-fn render(report_path: &Path, out: Option<&Path>, quiet: bool) -> Result<(), Failure> {
+/// Reads the report at `report_path` (exit 2 when unreadable, 1 when it is not a report),
+/// with the name it is called by in messages.
+pub(crate) fn read_report(report_path: &Path) -> Result<(String, MissionReport), Failure> {
     let name = report_path.display().to_string();
     let text = std::fs::read_to_string(report_path).map_err(|e| {
         error(&format!("cannot read the report {name}: {e}"));
@@ -201,6 +203,11 @@ fn render(report_path: &Path, out: Option<&Path>, quiet: bool) -> Result<(), Fai
         error(&format!("{name}: {e}"));
         Failure::Invalid
     })?;
+    Ok((name, report))
+}
+
+fn render(report_path: &Path, out: Option<&Path>, quiet: bool) -> Result<(), Failure> {
+    let (name, report) = read_report(report_path)?;
     let files = pictures(&report).map_err(|e| {
         error(&format!(
             "{name}: the scenario in the report is invalid: {e}"

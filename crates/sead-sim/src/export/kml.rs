@@ -22,21 +22,9 @@ const UAV_PALETTE: [&str; 9] = [
     "1f77b4", "ff7f0e", "2ca02c", "9467bd", "8c564b", "e377c2", "17becf", "bcbd22", "7f7f7f",
 ];
 
-/// `text` with the five XML special characters escaped, for element text and attributes.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+/// `text` with the five XML special characters escaped, for element text and attributes:
+/// the SVG writers' escaping, which KML needs too.
+pub use crate::chart::text::escape_attr as escape;
 
 /// The colour of the `index`-th UAV, `rrggbb`.
 pub fn uav_colour(index: usize) -> String {
