@@ -104,9 +104,11 @@ pub const ANGLE_RAD: RealLimit = RealLimit {
     max: 4.0 * std::f64::consts::PI,
     unit: "rad",
 };
-/// Arrival offsets: at most one day.
-pub const ARRIVAL_OFFSET_S: RealLimit = RealLimit {
-    field: "arrival.offsets_s",
+/// Times of a mission (arrival offsets, a requested time on target, launch times): at most
+/// one day. Longer schedules would ask for loops by the thousand and paths whose joins
+/// rounding can no longer keep continuous.
+pub const MISSION_TIME_S: RealLimit = RealLimit {
+    field: "arrival.offsets_s, arrival.at_s, uavs[].start.time_s",
     min: 0.0,
     max: 86_400.0,
     unit: "s",
@@ -199,7 +201,7 @@ pub const REAL_LIMITS: [RealLimit; 12] = [
     AXIS_RATIO,
     ANGLE_DEG,
     ANGLE_RAD,
-    ARRIVAL_OFFSET_S,
+    MISSION_TIME_S,
     ALTITUDE_M,
     SIMULATION_STEP_S,
 ];
@@ -304,7 +306,8 @@ pub(super) fn check_list_lengths(s: &Scenario, cx: &mut Checker<'_>) -> bool {
             ok = false;
         }
     }
-    if let crate::scenario::ArrivalMode::Offsets { offsets_s } = &s.arrival
+    if let crate::scenario::ArrivalMode::Offsets { offsets_s }
+    | crate::scenario::ArrivalMode::TimeOnTarget { offsets_s, .. } = &s.arrival
         && too_long(offsets_s.len(), &OFFSETS)
     {
         cx.push(

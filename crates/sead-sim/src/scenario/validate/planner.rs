@@ -1,7 +1,7 @@
 //! Planner step: the planner settings and the arrival offsets.
 
 use super::checker::Checker;
-use super::limits::{ARRIVAL_OFFSET_S, check_planner_limits};
+use super::limits::{MISSION_TIME_S, check_planner_limits};
 use super::uavs::UavIds;
 use crate::error::ProblemKind;
 use crate::scenario::{ArrivalMode, Scenario};
@@ -47,7 +47,8 @@ pub(super) fn check_planner(s: &Scenario, cx: &mut Checker<'_>) {
 pub(super) fn check_arrival(s: &Scenario, cx: &mut Checker<'_>, ids: &UavIds<'_>) -> Vec<f64> {
     let mut offsets = vec![0.0; s.uavs.len()];
     if let ArrivalMode::TimeOnTarget { at_s, .. } = &s.arrival {
-        cx.non_negative("arrival.at_s".into(), *at_s, "s");
+        cx.non_negative("arrival.at_s".into(), *at_s, "s")
+            .filter(|&t| cx.within("arrival.at_s".into(), t, &MISSION_TIME_S));
     }
     if let ArrivalMode::Offsets { offsets_s } | ArrivalMode::TimeOnTarget { offsets_s, .. } =
         &s.arrival
@@ -56,7 +57,7 @@ pub(super) fn check_arrival(s: &Scenario, cx: &mut Checker<'_>, ids: &UavIds<'_>
             let path = format!("arrival.offsets_s.{uav_id}");
             let v = cx
                 .non_negative(path.clone(), value, "s")
-                .filter(|&v| cx.within(path.clone(), v, &ARRIVAL_OFFSET_S));
+                .filter(|&v| cx.within(path.clone(), v, &MISSION_TIME_S));
             match ids.index_of(uav_id) {
                 None => cx.push(
                     path,

@@ -147,7 +147,11 @@ pub(super) fn check_uavs(
             None => Some(super::safety::default_safety_radius_m(s)),
         };
         let launch_s = match u.start.time_s {
-            Some(t) => cx.non_negative(format!("{path}.start.time_s"), t, "s"),
+            Some(t) => {
+                let time_path = format!("{path}.start.time_s");
+                cx.non_negative(time_path.clone(), t, "s")
+                    .filter(|&t| cx.within(time_path, t, &super::limits::MISSION_TIME_S))
+            }
             None => Some(0.0),
         };
         // Both parts checked as Airframe::new checks them, so it cannot fail here.
