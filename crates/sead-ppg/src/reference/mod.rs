@@ -14,17 +14,37 @@
 //! polygons) along their offset edges, which are common tangents of neighbouring corner
 //! discs.
 //!
-//! The tangent visibility graph has the tangent points as nodes; a node's edges are its
-//! tangent segment and the arcs to its two angular neighbours on its disc. The search
-//! (lazy A*, Euclidean heuristic) generates a disc's tangents only when it first reaches
-//! the disc: for every other obstacle and every disc of it the (up to four) common
-//! tangents, of which only those whose both ends lie in their normal cones are kept, i.e.
-//! at most four support lines per obstacle pair. An edge is checked only when it leaves
-//! the queue: it must lie in the closed area box and meet no threat of the field (the
-//! field's exact segment and arc queries behind its broad phase); an arc of one obstacle
-//! blocked by another is rejected like a segment. With a consistent heuristic the first
-//! valid entry popped for a node carries its distance, so the search returns the shortest
-//! path of the graph, which contains the taut string.
+//! The tangent visibility graph has the tangent points as nodes, each with a turning
+//! direction: a taut path arriving at a disc counter-clockwise keeps turning that way
+//! and leaves along a tangent that departs counter-clockwise (likewise clockwise), so a
+//! node's edges are the arc to the next tangent point in its direction on its disc and
+//! its tangent segment. The search is a lazy A* (Euclidean heuristic, consistent) that
+//! generates a disc's tangents only when it first reaches the disc, and only towards the
+//! obstacles that can matter:
+//!
+//! - **the bound**: the search runs below a length `U` (the straight line plus 2 % first,
+//!   then more, the last try unbounded; the lower-bound run starts just above the upper
+//!   run's length). An obstacle whose bounding circle cannot carry a tangent end with
+//!   `g + h < U` is skipped, and no entry with `g + h >= U` is queued. A search that
+//!   reaches the goal below `U` has found the optimum, since every shorter path keeps all
+//!   its entries below `U`;
+//! - **the cone**: a polygon corner's tangents leave perpendicular to its normal cone, so
+//!   obstacles off both turned cones are skipped;
+//! - **visibility**: an obstacle every tangent ray to which passes through the inscribed
+//!   circle of a nearer threat first is skipped for that turning direction (angular
+//!   intervals of the rays from the disc, `cull`), as each of its tangents would fail
+//!   the exact check.
+//!
+//! Of the tangents to a remaining obstacle's discs, only those whose both ends lie in
+//! their normal cones are kept, i.e. at most four support lines per obstacle pair. An
+//! edge is checked only when it leaves the queue: it must lie in the closed area box and
+//! meet no threat of the field (the field's exact segment and arc queries behind its
+//! broad phase); an arc of one obstacle blocked by another is rejected like a segment.
+//! With a consistent heuristic the first valid entry popped for a node carries its
+//! distance, so the search returns the shortest path of the graph, which contains the
+//! taut string. Every pruning above removes only entries at or above the bound or
+//! tangents that the exact check would reject, so the length is the full graph's: a
+//! property test compares it with the previous, unpruned search on random fields.
 //!
 //! **Slack.** Nodes lie `slack_m` (default 1 µm) outside the regions, so that the exact
 //! checks (regions are open, boundaries touch-free) never depend on the rounding of a
@@ -55,20 +75,17 @@
 //! # Complexity
 //!
 //! With `n` discs in all (one per circle, one per polygon vertex, N per ellipse) and `k`
-//! obstacles, entering a disc costs O(n) tangent computations (cone tests by cross
-//! products, an angle only for the kept ends) and yields O(k) nodes; the search enters the
-//! `e` discs it reaches inside the optimum's A* ellipse: O(e n) geometry, O(e k log(e k))
-//! queue work and one exact broad-phase query per edge taken out of the queue (segments
-//! are queried in pieces of at most 1 km, so a long diagonal's box does not pull in the
-//! whole field). Worst case O(n^2) nodes.
+//! obstacles, entering a disc costs a scan of the `k` bounding circles (a vectorised
+//! loop), an angular sort and sweep of the obstacles the bound and the cone leave, and
+//! tangents to the visible ones only; the search enters the `e` discs it reaches inside
+//! the optimum's A* ellipse. Edges are checked exactly when popped (segments in pieces of
+//! at most 1 km, so a long diagonal's box does not pull in the whole field). Worst case
+//! (an unbounded try, e.g. a disconnected field) O(e n) tangents.
 //!
-//! Measured (`cargo bench -p sead-ppg --bench reference`, 2-core machine): the 20-threat
-//! field about 0.1 ms without ellipses and about 0.7 ms with them (two runs over 32-gons);
-//! on 2 000 threats the graph is the cost: about 2 500 discs entered, 2.9 million nodes and
-//! 2.4 million exact edge checks, several seconds. The time goes to tangent generation
-//! (O(e n)), the certified arc-against-polygon queries and the queue; a visibility-culled
-//! tangent generation (only obstacles not hidden behind nearer ones) is what would bring
-//! it down.
+//! Measured (`cargo bench -p sead-ppg --bench reference`, 2-core machine under load;
+//! docs/performance.md): the 20-threat field about 0.1 ms without ellipses and 0.3 ms
+//! with them (two runs over 32-gons); 2 000 random threats (with ellipses, two runs)
+//! about 2 000 discs entered, 34 000 nodes and 26 000 exact edge checks.
 //!
 //! ```
 //! use sead_geom::{Aabb, Point2, ThreatField, ThreatSpec};
@@ -95,15 +112,18 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod cull;
 mod planner;
 mod search;
 mod surrogate;
+#[cfg(test)]
+mod tests;
 
 use sead_geom::{Aabb, GeomError, Point2, Primitive, ThreatField, ThreatKind};
 
 pub use planner::ReferencePlanner;
 
-use search::Search;
+use search::SearchCounters;
 use surrogate::{Side, Surrogate};
 
 /// Settings of the reference planner.
@@ -336,7 +356,15 @@ fn validate(
     Ok(())
 }
 
-/// One search over the surrogate of `field` on `side`: its primitives and counters.
+/// First bound of the upper search: the straight line plus 2 % (and 1 m), which most
+/// fields' optimum stays below (the paper field's by 0.4 %, 2 000 random threats' by 1.8 %).
+fn first_upper_bound_m(start: Point2, goal: Point2) -> f64 {
+    let straight = start.distance(goal);
+    straight * 1.02 + 1.0
+}
+
+/// The searches over the surrogate of `field` on `side`, the first below `first_bound_m`:
+/// the primitives (`None`: no path), the counters and the number of discs.
 fn run(
     field: &ThreatField,
     side: Side,
@@ -344,11 +372,13 @@ fn run(
     goal: Point2,
     area: Aabb,
     opts: &ReferenceOptions,
-) -> Result<(Option<search::Found>, usize), ReferenceError> {
+    first_bound_m: f64,
+) -> Result<(Option<Vec<Primitive>>, SearchCounters, usize), ReferenceError> {
     let sur = Surrogate::build(field.threats(), side, opts.ellipse_sides, opts.slack_m)?;
     let checks = ThreatField::new(sur.threats.clone());
     let discs = sur.discs.len();
-    Ok((Search::new(&sur, &checks, area, start, goal).run(), discs))
+    let found = search::shortest(&sur, &checks, area, start, goal, first_bound_m);
+    Ok((found.primitives, found.counters, discs))
 }
 
 fn length_of(prims: &[Primitive]) -> f64 {
@@ -381,41 +411,53 @@ pub fn shortest_path(
         .threats()
         .iter()
         .any(|t| t.kind() == ThreatKind::Ellipse);
-    let (upper, discs) = run(field, Side::Outer, start, goal, area, opts)?;
+    let (upper, upper_counters, discs) = run(
+        field,
+        Side::Outer,
+        start,
+        goal,
+        area,
+        opts,
+        first_upper_bound_m(start, goal),
+    )?;
+    let mut counters = upper_counters;
     let lower = if has_ellipse || opts.certify_lower_bound || upper.is_none() {
-        run(field, Side::Inner, start, goal, area, opts)?.0
+        // The inner obstacles lie inside the outer ones: the inner optimum is at most the
+        // upper length, so a bound just above it is the first try.
+        let first = match &upper {
+            Some(p) => length_of(p) * (1.0 + 1e-9) + 1e-6,
+            None => first_upper_bound_m(start, goal),
+        };
+        let (lower, lower_counters, _) = run(field, Side::Inner, start, goal, area, opts, first)?;
+        counters.add(lower_counters);
+        lower
     } else {
         None
     };
     let Some(upper) = upper else {
         return Err(match lower {
             Some(l) => ReferenceError::NoCertifiedPath {
-                lower_bound_m: length_of(&l.primitives),
+                lower_bound_m: length_of(&l),
             },
             None => ReferenceError::Disconnected,
         });
     };
-    let length_m = length_of(&upper.primitives);
-    let mut stats = ReferenceStats {
+    let length_m = length_of(&upper);
+    let stats = ReferenceStats {
         discs,
-        discs_entered: upper.counters.discs_entered,
-        nodes: upper.counters.nodes,
-        edges_checked: upper.counters.edges_checked,
+        discs_entered: counters.discs_entered,
+        nodes: counters.nodes,
+        edges_checked: counters.edges_checked,
     };
     let lower_bound_m = match &lower {
-        Some(l) => {
-            stats.discs_entered += l.counters.discs_entered;
-            stats.nodes += l.counters.nodes;
-            stats.edges_checked += l.counters.edges_checked;
-            length_of(&l.primitives)
-        }
+        Some(l) => length_of(l),
         None => length_m,
     };
     Ok(ReferencePath {
         length_m,
         lower_bound_m,
         exact: !has_ellipse,
-        primitives: upper.primitives,
+        primitives: upper,
         start,
         goal,
         stats,

@@ -1,12 +1,25 @@
-//! Lazy A* over the tangent visibility graph of a [`Surrogate`].
+//! Lazy A* over the tangent visibility graph of a [`Surrogate`], bounded by a length.
 //!
-//! Nodes are tangent points. A disc's nodes (the ends on it of every common tangent to
-//! the other obstacles and to the goal, filtered by both normal cones) are generated the
-//! first time the search reaches the disc, sorted by angle; a node's edges are the arcs to
-//! its two angular neighbours and its tangent segment. Edges are checked exactly (area box
-//! and the surrogate field's segment and arc queries, with its broad phase) only when they
-//! are taken out of the queue ("lazy" A*): with the Euclidean heuristic, which is
-//! consistent, the first valid entry popped for a node carries its shortest distance.
+//! Nodes are tangent points with a **turning direction**: a taut path arriving at a disc
+//! along a tangent keeps turning the way it arrived (counter-clockwise or clockwise) and
+//! leaves along a tangent that departs the same way, so each disc keeps two node lists,
+//! one per direction, and an arrival walks only its own direction's list. A disc's lists
+//! (the ends on it of every common tangent to the other obstacles and to the goal,
+//! filtered by both normal cones) are generated the first time the search reaches the
+//! disc, sorted by angle; a node's edges are the arc to its next neighbour in its
+//! direction and its tangent segment. Edges are checked exactly (area box and the
+//! surrogate field's segment and arc queries, with its broad phase) only when they are
+//! taken out of the queue ("lazy" A*): with the Euclidean heuristic, which is consistent,
+//! the first valid entry popped for a node carries its shortest distance.
+//!
+//! **The bound.** A search runs below a length `U`: no entry with `f = g + h >= U` is
+//! queued, and when a disc is entered at `f0` (the smallest `f` any of its nodes will
+//! have), an obstacle whose bounding circle (centre `c`, radius `r`) gives
+//! `f0 + |a - c| + |c - goal| - |a - goal| - 2 (r_a + r) >= U` is skipped: every tangent
+//! end on it would be queued at that `f` or more. Every path shorter than `U` keeps all
+//! its entries below `U`, so a search that finds the goal has found the optimum; one that
+//! does not proves the optimum is at least `U`, and the caller retries with a larger
+//! bound (the last try unbounded).
 
 use core::cmp::Ordering;
 use core::f64::consts::TAU;
@@ -14,12 +27,22 @@ use std::collections::BinaryHeap;
 
 use sead_geom::{Aabb, Arc, Point2, Primitive, Segment, ThreatField, Vec2};
 
+use super::cull::{self, Coverage, Seen};
 use super::surrogate::{Disc, Surrogate};
 
 const NONE: u32 = u32::MAX;
 
 /// Longest piece of a segment given to the field's broad phase at once, metres.
 const SEGMENT_PIECE_M: f64 = 1_000.0;
+
+/// Turning directions, as bits: an arrival or departure counter-clockwise, clockwise, or
+/// (start, goal, a degenerate zero-length tangent) either.
+const CCW: u8 = 1;
+const CW: u8 = 2;
+const EITHER: u8 = CCW | CW;
+
+/// Relative tolerance of the bound's tests (the rounding of `f` along a path).
+const BOUND_TOLERANCE: f64 = 1e-9;
 
 /// A tangent point. List nodes (generated when their disc is entered) carry the other end
 /// of their tangent segment; that end becomes a node of its own only when the segment is
@@ -30,9 +53,14 @@ struct Node {
     /// Angle of the outward normal from the disc's cone start ([`Disc::relative_angle`]).
     rel: f64,
     point: Point2,
+    /// A list node: the direction it departs in (one bit). An arrival: the direction(s) it
+    /// arrives in.
+    turn: u8,
     partner_disc: u32,
     partner_rel: f64,
     partner_point: Point2,
+    /// The direction(s) the tangent arrives at its partner in.
+    partner_turn: u8,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -85,9 +113,19 @@ pub(crate) struct SearchCounters {
     pub edges_checked: usize,
 }
 
-/// A found path: its primitives (zero-length pieces dropped) and counters.
+impl SearchCounters {
+    /// Both counters added.
+    pub fn add(&mut self, other: Self) {
+        self.discs_entered += other.discs_entered;
+        self.nodes += other.nodes;
+        self.edges_checked += other.edges_checked;
+    }
+}
+
+/// The result of [`shortest`]: the path's primitives (zero-length pieces dropped), `None`
+/// when no path exists, and the counters of every try.
 pub(crate) struct Found {
-    pub primitives: Vec<Primitive>,
+    pub primitives: Option<Vec<Primitive>>,
     pub counters: SearchCounters,
 }
 
@@ -95,7 +133,7 @@ pub(crate) struct Found {
 /// each line with `a` on its positive side (tangent point `ca - ra n`) and `b` on side
 /// `s_b` (tangent point `cb - s_b rb n`). Lines are not repeated when a radius is zero.
 #[inline]
-fn common_tangents(a: &Disc, b: &Disc, mut f: impl FnMut(Vec2, f64)) {
+pub(crate) fn common_tangents(a: &Disc, b: &Disc, mut f: impl FnMut(Vec2, f64)) {
     let d = b.center - a.center;
     let len = d.length();
     if len.is_nan() || len <= 0.0 {
@@ -124,6 +162,100 @@ fn common_tangents(a: &Disc, b: &Disc, mut f: impl FnMut(Vec2, f64)) {
     }
 }
 
+/// The turning direction of a path along `t` at a tangent point of outward normal `n` on
+/// a disc of radius `radius_m`: counter-clockwise when `t` is `n` turned left. `t` is
+/// perpendicular to `n` up to rounding, so the cross product is `+-|t|`; a point disc or a
+/// zero-length tangent turns either way.
+#[inline]
+fn turn_of(n: Vec2, t: Vec2, radius_m: f64) -> u8 {
+    let len2 = t.length_squared();
+    let c = n.cross(t);
+    if radius_m <= 0.0 || len2.is_nan() || len2 <= 1e-18 || c * c < 0.25 * len2 {
+        EITHER
+    } else if c > 0.0 {
+        CCW
+    } else {
+        CW
+    }
+}
+
+/// An obstacle's circles: bounding (node radii included; also
+/// `|centre - goal| - 2 radius` for the bound) and inscribed in its threat (the
+/// occluder of [`cull`]), about one centre, the mean of its disc centres.
+#[derive(Clone, Copy, Debug)]
+struct ObstacleBound {
+    center: Point2,
+    radius_m: f64,
+    occluder_radius_m: f64,
+    to_goal_less_2r_m: f64,
+}
+
+/// Whether a circle of radius `reach_m` about `x` comes within reach of the wedge of
+/// directions from `u1` counter-clockwise to `u2` (unit vectors, at most pi apart).
+#[inline]
+fn near_wedge(x: Vec2, u1: Vec2, u2: Vec2, reach_m: f64) -> bool {
+    if u1.cross(x) >= 0.0 && x.cross(u2) >= 0.0 {
+        return true;
+    }
+    let to_ray = |u: Vec2| {
+        if u.dot(x) >= 0.0 {
+            u.cross(x).abs()
+        } else {
+            x.length_squared().sqrt()
+        }
+    };
+    to_ray(u1).min(to_ray(u2)) < reach_m
+}
+
+/// The turning directions in which no tangent from the corner disc `a` can reach an
+/// obstacle bounded by the circle `offset` (from `a`'s centre) and `radius_m`: a
+/// tangent departs perpendicular to a normal of `a`'s cone, turned left
+/// (counter-clockwise) or right (clockwise), from within `a`'s radius of its centre, so
+/// its far end lies within that radius of the cone turned by a right angle.
+#[inline]
+fn outside_cone_turns(a: &Disc, offset: Vec2, radius_m: f64) -> u8 {
+    let (n1, n2) = (a.cone_first, a.cone_last);
+    if a.is_full() || n1.length_squared() < 0.25 || n2.length_squared() < 0.25 {
+        return 0;
+    }
+    let reach = radius_m + a.radius_m + 1e-6 + 1e-9 * offset.length_squared().sqrt();
+    let mut out = 0;
+    if !near_wedge(offset, n1.perp(), n2.perp(), reach) {
+        out |= CCW;
+    }
+    if !near_wedge(offset, -n1.perp(), -n2.perp(), reach) {
+        out |= CW;
+    }
+    out
+}
+
+/// Fewer candidate obstacles than this are not culled (the culling costs more).
+const CULL_MIN_CANDIDATES: usize = 12;
+
+/// The circle inside the threat of an obstacle with discs `own` (node radius `slack_m`
+/// above the region's): a circle threat itself, a polygon's largest circle about
+/// `center` (apothem plus margin); shrunk a little for rounding, 0 when nothing is left.
+fn occluder_radius_m(own: &[Disc], polygon: bool, center: Point2, slack_m: f64) -> f64 {
+    let Some(first) = own.first() else {
+        return 0.0;
+    };
+    let margin = first.radius_m - slack_m;
+    let inner = if polygon {
+        let mut apothem = f64::INFINITY;
+        for (i, d) in own.iter().enumerate() {
+            let e = own[(i + 1) % own.len()].center - d.center;
+            let len = e.length();
+            if len > 0.0 {
+                apothem = apothem.min(e.cross(center - d.center) / len);
+            }
+        }
+        apothem + margin
+    } else {
+        margin
+    };
+    (inner * (1.0 - 1e-9) - 1e-6).max(0.0)
+}
+
 /// The search state over one surrogate.
 pub(crate) struct Search<'s> {
     sur: &'s Surrogate,
@@ -131,26 +263,42 @@ pub(crate) struct Search<'s> {
     area: Aabb,
     /// The surrogate's discs, then start and goal.
     discs: Vec<Disc>,
+    bounds: Vec<ObstacleBound>,
+    /// The bounds' centres and `|centre - goal| - 2 radius`, as arrays for the scan.
+    bound_x: Vec<f64>,
+    bound_y: Vec<f64>,
+    bound_goal: Vec<f64>,
+    excess: Vec<f64>,
     start_disc: u32,
     goal_disc: u32,
     goal: Point2,
+    /// No entry with `f >= bound_m` is queued (infinite: no bound).
+    bound_m: f64,
     nodes: Vec<Node>,
-    /// Per disc: its list nodes, a range of `nodes`, once entered.
-    lists: Vec<Option<(u32, u32)>>,
+    /// Per disc, once entered: its counter-clockwise and its clockwise list, ranges of
+    /// `nodes`.
+    lists: Vec<Option<[(u32, u32); 2]>>,
     closed: Vec<bool>,
     parent: Vec<(u32, Edge)>,
     heap: BinaryHeap<Entry>,
     seq: u64,
+    scratch: Vec<Node>,
+    seen: Vec<Seen>,
+    reach: Vec<f64>,
+    coverage: [Coverage; 2],
+    hidden: Vec<u8>,
     counters: SearchCounters,
 }
 
 impl<'s> Search<'s> {
+    /// A search below `bound_m` (`f64::INFINITY`: unbounded).
     pub fn new(
         sur: &'s Surrogate,
         field: &'s ThreatField,
         area: Aabb,
         start: Point2,
         goal: Point2,
+        bound_m: f64,
     ) -> Self {
         let mut discs = sur.discs.clone();
         let point_disc = |c| Disc {
@@ -162,6 +310,28 @@ impl<'s> Search<'s> {
             cone_first: Vec2::new(1.0, 0.0),
             cone_last: Vec2::new(1.0, 0.0),
         };
+        let bounds: Vec<ObstacleBound> = sur
+            .obstacles
+            .iter()
+            .map(|o| {
+                let own = &discs[o.discs.clone()];
+                let n = own.len().max(1) as f64;
+                let (sx, sy) = own
+                    .iter()
+                    .fold((0.0, 0.0), |(x, y), d| (x + d.center.x, y + d.center.y));
+                let center = Point2::new(sx / n, sy / n);
+                let radius_m = own
+                    .iter()
+                    .map(|d| d.center.distance(center) + d.radius_m)
+                    .fold(0.0, f64::max);
+                ObstacleBound {
+                    center,
+                    radius_m,
+                    occluder_radius_m: occluder_radius_m(own, o.polygon, center, sur.slack_m),
+                    to_goal_less_2r_m: center.distance(goal) - 2.0 * radius_m,
+                }
+            })
+            .collect();
         let start_disc = discs.len() as u32;
         discs.push(point_disc(start));
         discs.push(point_disc(goal));
@@ -171,15 +341,26 @@ impl<'s> Search<'s> {
             field,
             area,
             discs,
+            bound_x: bounds.iter().map(|b: &ObstacleBound| b.center.x).collect(),
+            bound_y: bounds.iter().map(|b| b.center.y).collect(),
+            bound_goal: bounds.iter().map(|b| b.to_goal_less_2r_m).collect(),
+            excess: Vec::new(),
+            bounds,
             start_disc,
             goal_disc: start_disc + 1,
             goal,
+            bound_m,
             nodes: Vec::new(),
             lists,
             closed: Vec::new(),
             parent: Vec::new(),
             heap: BinaryHeap::new(),
             seq: 0,
+            scratch: Vec::new(),
+            seen: Vec::new(),
+            reach: Vec::new(),
+            coverage: Default::default(),
+            hidden: Vec::new(),
             counters: SearchCounters::default(),
         }
     }
@@ -192,9 +373,13 @@ impl<'s> Search<'s> {
     }
 
     fn push(&mut self, g: f64, at: Point2, from: u32, target: u32, edge: Edge) {
+        let f = g + at.distance(self.goal);
+        if f >= self.bound_m {
+            return;
+        }
         self.seq += 1;
         self.heap.push(Entry {
-            f: g + at.distance(self.goal),
+            f,
             g,
             seq: self.seq,
             from,
@@ -203,10 +388,12 @@ impl<'s> Search<'s> {
         });
     }
 
-    /// The tangent ends on disc `a` towards disc `b`, both normal cones respected.
-    fn tangents_to(&self, a: u32, b: u32, out: &mut Vec<Node>) {
-        let (da, db) = (&self.discs[a as usize], &self.discs[b as usize]);
-        common_tangents(da, db, |n, s_b| {
+    /// The tangent ends on disc `a` towards disc `b`, both normal cones respected, into
+    /// `self.scratch`.
+    fn tangents_to(&mut self, a: u32, b: u32) {
+        let (da, db) = (self.discs[a as usize], self.discs[b as usize]);
+        let out = &mut self.scratch;
+        common_tangents(&da, &db, |n, s_b| {
             let na = -n;
             let nb = n * -s_b;
             // Cone tests by cross products first: most tangents to a polygon's corners
@@ -221,50 +408,144 @@ impl<'s> Search<'s> {
                     0.0
                 }
             };
+            let point = da.center + na * da.radius_m;
+            let partner_point = db.center + nb * db.radius_m;
+            let t = partner_point - point;
             out.push(Node {
                 disc: a,
-                rel: angle(da, na),
-                point: da.center + na * da.radius_m,
+                rel: angle(&da, na),
+                point,
+                turn: turn_of(na, t, da.radius_m),
                 partner_disc: b,
-                partner_rel: angle(db, nb),
-                partner_point: db.center + nb * db.radius_m,
+                partner_rel: angle(&db, nb),
+                partner_point,
+                partner_turn: turn_of(nb, t, db.radius_m),
             });
         });
     }
 
-    /// Generates and sorts the list nodes of disc `a` (once).
-    fn enter(&mut self, a: u32) -> (u32, u32) {
-        if let Some(range) = self.lists[a as usize] {
-            return range;
+    /// Fills `self.excess` for disc `a`: per obstacle `|a - c| + |c - goal| - 2 r` (a
+    /// structure-of-arrays loop the compiler vectorises; a square root, not `hypot`:
+    /// the bound's test has a tolerance).
+    fn fill_excess(&mut self, a: Point2) {
+        let (xs, ys, gs) = (&self.bound_x, &self.bound_y, &self.bound_goal);
+        self.excess.clear();
+        self.excess.extend(
+            xs.iter()
+                .zip(ys)
+                .zip(gs)
+                .map(|((&x, &y), &g)| ((x - a.x) * (x - a.x) + (y - a.y) * (y - a.y)).sqrt() + g),
+        );
+    }
+
+    /// Generates and sorts the list nodes of disc `a` (once), entered at `f0_m`.
+    fn enter(&mut self, a: u32, f0_m: f64) -> [(u32, u32); 2] {
+        if let Some(lists) = self.lists[a as usize] {
+            return lists;
         }
         self.counters.discs_entered += 1;
-        let mut out = Vec::new();
-        let own = self.discs[a as usize].obstacle;
-        for (k, obstacle) in self.sur.obstacles.iter().enumerate() {
+        self.scratch.clear();
+        let disc = self.discs[a as usize];
+        let own = disc.obstacle;
+        let a_to_goal = disc.center.distance(self.goal);
+        // Obstacle k is skipped when f0 + excess_k - |a - goal| - 2 ra >= bound.
+        let limit = if self.bound_m.is_finite() {
+            self.fill_excess(disc.center);
+            self.bound_m * (1.0 + BOUND_TOLERANCE) - f0_m + a_to_goal + 2.0 * disc.radius_m
+        } else {
+            f64::INFINITY
+        };
+        self.seen.clear();
+        for k in 0..self.sur.obstacles.len() {
             if k == own {
                 // A polygon's own corners: only its edges (to the two neighbours).
-                if obstacle.polygon {
-                    let (lo, n) = (obstacle.discs.start, obstacle.discs.len());
+                if self.sur.obstacles[k].polygon {
+                    let range = self.sur.obstacles[k].discs.clone();
+                    let (lo, n) = (range.start, range.len());
                     let j = a as usize - lo;
                     for nb in [(j + 1) % n, (j + n - 1) % n] {
-                        self.tangents_to(a, (lo + nb) as u32, &mut out);
+                        self.tangents_to(a, (lo + nb) as u32);
                     }
                 }
                 continue;
             }
-            for b in obstacle.discs.clone() {
-                self.tangents_to(a, b as u32, &mut out);
+            if limit.is_finite() && self.excess[k] >= limit {
+                continue;
+            }
+            let o = &self.bounds[k];
+            let offset = o.center - disc.center;
+            let hidden = outside_cone_turns(&disc, offset, o.radius_m);
+            if hidden == EITHER {
+                continue;
+            }
+            self.seen.push(Seen {
+                hidden,
+                obstacle: k as u32,
+                offset,
+                distance_m: offset.length_squared().sqrt(),
+                bearing_rad: f64::NAN,
+                bound_radius_m: o.radius_m,
+                occluder_radius_m: o.occluder_radius_m,
+            });
+        }
+        let culling = self.seen.len() >= CULL_MIN_CANDIDATES;
+        if culling {
+            self.seen.sort_unstable_by_key(|s| s.distance_m.to_bits());
+            cull::cull(
+                &mut self.seen,
+                disc.radius_m,
+                &mut self.reach,
+                &mut self.coverage,
+                &mut self.hidden,
+            );
+        }
+        for i in 0..self.seen.len() {
+            let hidden = self.seen[i].hidden | if culling { self.hidden[i] } else { 0 };
+            if hidden == EITHER {
+                continue;
+            }
+            let k = self.seen[i].obstacle as usize;
+            let from = self.scratch.len();
+            for b in self.sur.obstacles[k].discs.clone() {
+                self.tangents_to(a, b as u32);
+            }
+            if hidden != 0 {
+                for x in &mut self.scratch[from..] {
+                    x.turn &= !hidden;
+                }
+                let mut w = from;
+                for r in from..self.scratch.len() {
+                    if self.scratch[r].turn != 0 {
+                        self.scratch[w] = self.scratch[r];
+                        w += 1;
+                    }
+                }
+                self.scratch.truncate(w);
             }
         }
-        self.tangents_to(a, self.goal_disc, &mut out);
-        out.sort_by(|x, y| x.rel.total_cmp(&y.rel));
-        let first = self.nodes.len() as u32;
-        for node in out {
-            self.add_node(node);
+        self.tangents_to(a, self.goal_disc);
+        let mut lists = [(0, 0); 2];
+        let mut out = core::mem::take(&mut self.scratch);
+        for (slot, turn) in [(0, CCW), (1, CW)] {
+            let first = self.nodes.len() as u32;
+            // A point disc (the start) departs every way: one list.
+            if disc.radius_m > 0.0 || turn == CCW {
+                let mut kept: Vec<Node> = out
+                    .iter()
+                    .filter(|x| disc.radius_m <= 0.0 || x.turn & turn != 0)
+                    .map(|x| Node { turn, ..*x })
+                    .collect();
+                kept.sort_by(|x, y| x.rel.total_cmp(&y.rel));
+                for node in kept {
+                    self.add_node(node);
+                }
+            }
+            lists[slot] = (first, self.nodes.len() as u32);
         }
-        let range = (first, self.nodes.len() as u32);
-        self.lists[a as usize] = Some(range);
-        range
+        out.clear();
+        self.scratch = out;
+        self.lists[a as usize] = Some(lists);
+        lists
     }
 
     fn edge_free(&mut self, prim: Primitive) -> bool {
@@ -312,14 +593,48 @@ impl<'s> Search<'s> {
         )
     }
 
-    /// Pushes the edges out of the closed node `u`.
+    /// The next node after `u` in the list `(lo, hi)` of its disc, turning `turn`: the
+    /// following node counter-clockwise, the preceding one clockwise (an arrival at the
+    /// angle of a list node continues from that node, a zero sweep), wrapping round a full
+    /// circle.
+    fn next_in_list(&self, u: u32, (lo, hi): (u32, u32), turn: u8, full: bool) -> Option<u32> {
+        let len = hi - lo;
+        if len == 0 {
+            return None;
+        }
+        let rel = self.nodes[u as usize].rel;
+        let ccw = turn == CCW;
+        let next = if (lo..hi).contains(&u) {
+            let pos = u - lo;
+            if ccw {
+                (pos + 1 < len).then_some(pos + 1)
+            } else {
+                pos.checked_sub(1)
+            }
+        } else {
+            let slice = &self.nodes[lo as usize..hi as usize];
+            if ccw {
+                let i = slice.partition_point(|x| x.rel < rel) as u32;
+                (i < len).then_some(i)
+            } else {
+                let i = slice.partition_point(|x| x.rel <= rel) as u32;
+                i.checked_sub(1)
+            }
+        };
+        let next = next.or_else(|| full.then(|| if ccw { 0 } else { len - 1 }))?;
+        let v = lo + next;
+        (v != u).then_some(v)
+    }
+
+    /// Pushes the edges out of the closed node `u`, reached at distance `g`.
     fn expand(&mut self, u: u32, g: f64) {
         let node = self.nodes[u as usize];
         let a = node.disc;
         let disc = self.discs[a as usize];
-        let (lo, hi) = self.enter(a);
+        let lists = self.enter(a, g + node.point.distance(self.goal));
         if disc.radius_m == 0.0 {
             // The start: every tangent end on its disc is the start itself.
+            let (lo, hi) = lists[0];
             for x in lo..hi {
                 self.closed[x as usize] = true;
                 self.parent[x as usize] = (u, Edge::Zero);
@@ -328,30 +643,24 @@ impl<'s> Search<'s> {
             }
             return;
         }
-        let len = hi - lo;
-        let is_list = (lo..hi).contains(&u);
-        let (pred, succ): (Option<u32>, Option<u32>) = if is_list {
-            let pos = u - lo;
-            (pos.checked_sub(1), (pos + 1 < len).then_some(pos + 1))
-        } else {
-            let slice = &self.nodes[lo as usize..hi as usize];
-            let i = slice.partition_point(|x| x.rel < node.rel) as u32;
-            (i.checked_sub(1), (i < len).then_some(i))
-        };
-        let wrap = disc.is_full() && len > 0;
-        let pred = pred.or_else(|| (wrap && (len > 1 || !is_list)).then(|| len - 1));
-        let succ = succ.or_else(|| (wrap && (len > 1 || !is_list)).then_some(0));
-        for (v, forward) in [(succ, true), (pred, false)] {
-            let Some(v) = v else { continue };
-            let v = lo + v;
-            if v == u || self.closed[v as usize] {
+        let mut is_list = false;
+        for (slot, turn) in [(0, CCW), (1, CW)] {
+            if node.turn & turn == 0 {
+                continue;
+            }
+            let list = lists[slot];
+            is_list |= (list.0..list.1).contains(&u);
+            let Some(v) = self.next_in_list(u, list, turn, disc.is_full()) else {
+                continue;
+            };
+            if self.closed[v as usize] {
                 continue;
             }
             let target = self.nodes[v as usize];
             let mut sweep = target.rel - node.rel;
-            if forward && sweep < 0.0 {
+            if turn == CCW && sweep < 0.0 {
                 sweep += TAU;
-            } else if !forward && sweep > 0.0 {
+            } else if turn == CW && sweep > 0.0 {
                 sweep -= TAU;
             }
             let cost = disc.radius_m * sweep.abs();
@@ -363,16 +672,19 @@ impl<'s> Search<'s> {
         }
     }
 
-    /// Runs the search from the start; `None` when the goal cannot be reached.
-    pub fn run(mut self) -> Option<Found> {
+    /// Runs the search from the start; `None` when no path shorter than the bound reaches
+    /// the goal.
+    pub fn run(mut self) -> (Option<Vec<Primitive>>, SearchCounters) {
         let start_point = self.discs[self.start_disc as usize].center;
         let start = self.add_node(Node {
             disc: self.start_disc,
             rel: 0.0,
             point: start_point,
+            turn: EITHER,
             partner_disc: NONE,
             partner_rel: 0.0,
             partner_point: start_point,
+            partner_turn: EITHER,
         });
         self.closed[start as usize] = true;
         self.expand(start, 0.0);
@@ -388,9 +700,11 @@ impl<'s> Search<'s> {
                         disc: from.partner_disc,
                         rel: from.partner_rel,
                         point: from.partner_point,
+                        turn: from.partner_turn,
                         partner_disc: NONE,
                         partner_rel: 0.0,
                         partner_point: from.partner_point,
+                        partner_turn: EITHER,
                     })
                 }
                 Edge::Arc { sweep_rad } => {
@@ -408,14 +722,23 @@ impl<'s> Search<'s> {
             self.closed[reached as usize] = true;
             self.parent[reached as usize] = (entry.from, entry.edge);
             if self.nodes[reached as usize].disc == self.goal_disc {
-                return Some(self.trace(reached));
+                let path = self.trace(reached);
+                return (Some(path), self.counters());
             }
             self.expand(reached, entry.g);
         }
-        None
+        let counters = self.counters();
+        (None, counters)
     }
 
-    fn trace(&self, goal: u32) -> Found {
+    fn counters(&self) -> SearchCounters {
+        SearchCounters {
+            nodes: self.nodes.len(),
+            ..self.counters
+        }
+    }
+
+    fn trace(&self, goal: u32) -> Vec<Primitive> {
         let mut out = Vec::new();
         let mut v = goal;
         while self.parent[v as usize].0 != NONE {
@@ -440,11 +763,43 @@ impl<'s> Search<'s> {
             v = from;
         }
         out.reverse();
-        let mut counters = self.counters;
-        counters.nodes = self.nodes.len();
-        Found {
-            primitives: out,
-            counters,
+        out
+    }
+}
+
+/// Bounded tries before the unbounded one (the bound's excess over the straight line grows
+/// 4x per try: 2 % of the straight line at first, 80 % at the last bounded try).
+const MAX_BOUNDED_TRIES: usize = 4;
+
+/// The shortest path around `sur` (checked against `field`) inside `area`: bounded
+/// searches from `first_bound_m`, the bound's excess over the straight line quadrupled
+/// after each failed try, the last try unbounded. No primitives: no path.
+pub(crate) fn shortest(
+    sur: &Surrogate,
+    field: &ThreatField,
+    area: Aabb,
+    start: Point2,
+    goal: Point2,
+    first_bound_m: f64,
+) -> Found {
+    let straight = start.distance(goal);
+    let mut bound = first_bound_m;
+    let mut counters = SearchCounters::default();
+    let mut tries = 0;
+    loop {
+        let (path, c) = Search::new(sur, field, area, start, goal, bound).run();
+        counters.add(c);
+        if path.is_some() || bound.is_infinite() {
+            return Found {
+                primitives: path,
+                counters,
+            };
         }
+        tries += 1;
+        bound = if tries < MAX_BOUNDED_TRIES {
+            straight + 4.0 * (bound - straight).max(1.0)
+        } else {
+            f64::INFINITY
+        };
     }
 }

@@ -75,6 +75,8 @@ pub(crate) struct Obstacle {
 #[derive(Clone, Debug)]
 pub(crate) struct Surrogate {
     pub threats: Vec<Threat>,
+    /// How far outside the regions the nodes lie, metres.
+    pub slack_m: f64,
     pub discs: Vec<Disc>,
     pub obstacles: Vec<Obstacle>,
 }
@@ -266,6 +268,7 @@ impl Surrogate {
     ) -> Result<Self, ReferenceError> {
         let mut out = Self {
             threats: Vec::with_capacity(threats.len()),
+            slack_m,
             discs: Vec::new(),
             obstacles: Vec::new(),
         };
