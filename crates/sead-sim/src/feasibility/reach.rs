@@ -1,17 +1,13 @@
 //! Reachability of the rendezvous point: exact connectivity of the free space by the
-//! tangent-visibility reference planner (sead-ppg), and the wall around a walled-in point.
+//! tangent-visibility reference planner (sead-ppg), on fields of every size the scenario
+//! allows (tens of milliseconds on 2 000 threats; docs/performance.md), and the wall
+//! around a walled-in point.
 
 use sead_geom::{Aabb, Point2, Segment, Threat, Vec2};
 use sead_ppg::{ReferenceError, ReferenceOptions, shortest_path};
 
 use super::{Finding, FindingKind, Severity};
 use crate::scenario::{ValidScenario, ValidUav};
-
-/// The largest field whose connectivity is decided exactly before planning. The tangent-
-/// visibility search grows roughly quadratically with the number of threats (milliseconds
-/// for the paper's 20, seconds for 2 000; docs/performance.md): beyond this the check is
-/// skipped with a warning, and the planners and the rendezvous stage still decide.
-pub const EXACT_REACH_MAX_THREATS: usize = 256;
 
 /// Rays cast from a walled-in rendezvous point to name its wall.
 const WALL_RAYS: usize = 72;
@@ -33,20 +29,6 @@ pub fn check_reach(scenario: &ValidScenario, uav: &ValidUav) -> (f64, Option<Fin
     let goal = uav.goal.position;
     let straight = start.distance(goal);
     let uav_id = uav.uav_id.clone();
-    if field.threats().len() > EXACT_REACH_MAX_THREATS {
-        let finding = Finding {
-            severity: Severity::Warning,
-            kind: FindingKind::ReachUnknown {
-                uav_id,
-                reason: format!(
-                    "not checked: {} threats, more than the {EXACT_REACH_MAX_THREATS} the exact \
-                     check handles in milliseconds",
-                    field.threats().len()
-                ),
-            },
-        };
-        return (straight, Some(finding));
-    }
     match shortest_path(
         field,
         start,
