@@ -1,7 +1,8 @@
 //! Benchmarks of sead-ppg (seeded inputs).
 //!
 //! - `si_ppg/ipso_200x100_l4_20threats`: one IPSO-PPG run (population 200, 100 iterations,
-//!   L = 4) on a 20-threat 40 km field, on a one-thread rayon pool. Target < 10 ms.
+//!   L = 4) on a 20-threat 40 km field, on a one-thread rayon pool. Target <= 6 ms (issue 15;
+//!   11.5 ms before its work, idle machine).
 //! - `fitness/*`: the penalty fitness against the bare cost of its geometric tests (every
 //!   waypoint test and every segment test, no short cut). Target: fitness within 2x.
 //! - `rrt/*`: one run of each RRT-family planner with a budget that succeeds.

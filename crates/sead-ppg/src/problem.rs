@@ -2,7 +2,7 @@
 
 use rand::Rng;
 use sead_dubins::{DirectedPose, DubinsPath};
-use sead_geom::{Aabb, Point2, Pose2, Primitive, Segment, ThreatField};
+use sead_geom::{Aabb, Point2, Pose2, ThreatField};
 use sead_swarm::{Problem, SwarmRng};
 use serde::{Deserialize, Serialize};
 
@@ -158,23 +158,27 @@ impl<'f> WaypointProblem<'f> {
     pub fn terms(&self, x: &[f64]) -> FitnessTerms {
         let n = self.waypoint_count;
         let delta = self.penalty_delta;
+        // The middle waypoints, read once (no per-point branch on the index).
+        let waypoints = x[..2 * n].chunks_exact(2).map(|c| Point2::new(c[0], c[1]));
+        let (start, goal) = (self.start.position, self.goal.position);
         let mut polyline_m = 0.0;
-        for i in 0..=n {
-            polyline_m += self
-                .point(x, i)
-                .distance_squared(self.point(x, i + 1))
-                .sqrt();
+        let mut prev = start;
+        for p in waypoints.clone().chain(core::iter::once(goal)) {
+            polyline_m += prev.distance_squared(p).sqrt();
+            prev = p;
         }
         // Eq. (16): middle waypoints only; start and goal are checked by the planner.
-        let waypoint_hits: usize = (1..=n)
-            .map(|i| self.count_point_hits(self.point(x, i)))
-            .sum();
+        let waypoint_hits: usize = waypoints.clone().map(|p| self.count_point_hits(p)).sum();
         let j1 = delta * waypoint_hits as f64;
         // Eq. (18): J2 only when J1 = 0.
         let segment_hits = (waypoint_hits == 0).then(|| {
-            (0..=n)
-                .map(|i| self.count_segment_hits(self.point(x, i), self.point(x, i + 1)))
-                .sum::<usize>()
+            let mut prev = start;
+            let mut hits = 0usize;
+            for p in waypoints.chain(core::iter::once(goal)) {
+                hits += self.count_segment_hits(prev, p);
+                prev = p;
+            }
+            hits
         });
         let j2 = delta * segment_hits.unwrap_or(0) as f64;
         let (length_m, chain_hits) = match self.objective {
@@ -257,10 +261,15 @@ impl<'f> WaypointProblem<'f> {
         )
     }
 
+    /// No threat contains `p` ([`ThreatField::contains`], through the broad phase).
+    fn point_free(&self, p: Point2) -> bool {
+        !self.circles.any_containing(self.field.threats(), p)
+    }
+
+    /// The segment `a`-`b` enters no threat ([`ThreatField::intersects`] of the segment,
+    /// through the broad phase).
     fn segment_free(&self, a: Point2, b: Point2) -> bool {
-        !self
-            .field
-            .intersects(&Primitive::Segment(Segment::new(a, b)))
+        !self.circles.any_segment(self.field.threats(), a, b)
     }
 
     /// One constructive attempt; `spread` in (0, 1] scales the draw window.
@@ -282,7 +291,7 @@ impl<'f> WaypointProblem<'f> {
                     (anchor.y + (2.0 * rng.random::<f64>() - 1.0) * half_y)
                         .clamp(self.region.min.y, self.region.max.y),
                 );
-                if self.field.contains(p) || !self.segment_free(prev, p) {
+                if !self.point_free(p) || !self.segment_free(prev, p) {
                     continue;
                 }
                 if i == n && !self.segment_free(p, self.goal.position) {
@@ -334,7 +343,7 @@ impl Problem for WaypointProblem<'_> {
                 let mut ok = true;
                 for p in pts.iter_mut().take(n) {
                     *p = self.uniform_point(rng);
-                    if self.field.contains(*p) {
+                    if !self.point_free(*p) {
                         ok = false;
                         break;
                     }
