@@ -8,6 +8,7 @@
 
 use sead_geom::{Point2, Pose2, Primitive};
 
+use crate::chart::placement::{LabelPlacer, PixelBox};
 use crate::chart::text::{Anchor, Label, text_width_px};
 use crate::chart::{fmt_num, nice_range, tick_text, ticks, uav_colour};
 use crate::draw::{Drawing, Frame, LineStyle, ShapeStyle};
@@ -106,6 +107,7 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
         ));
     d = grid(d, scenario, &mut labels);
     d = d.threats(scenario.threats(), &ShapeStyle::THREAT);
+    let mut placer = marker_placer(report, scenario, &frame);
     for t in scenario.targets() {
         let (x, y) = frame.px(t.position);
         let r = frame.length_px(t.attack_radius_m);
@@ -116,7 +118,8 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
             fmt_num(r)
         ));
         d = d.raw(&target_marker(x, y));
-        labels.push(Label::new(&t.target_id, x + 8.0, y + 16.0, 9.0).to_svg());
+        let (lx, ly) = placer.place(&t.target_id, 9.0, (x, y), (x + 8.0, y + 16.0));
+        labels.push(Label::new(&t.target_id, lx, ly, 9.0).to_svg());
     }
     for (i, u) in report.uavs.iter().enumerate() {
         let colour = uav_colour(i);
@@ -129,11 +132,8 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
             fmt_num(sx - 4.0),
             fmt_num(sy - 4.0)
         ));
-        labels.push(
-            Label::new(&u.uav_id, sx + 7.0, sy + 15.0, 9.0)
-                .colour(colour)
-                .to_svg(),
-        );
+        let (lx, ly) = placer.place(&u.uav_id, 9.0, (sx, sy), (sx + 7.0, sy + 15.0));
+        labels.push(Label::new(&u.uav_id, lx, ly, 9.0).colour(colour).to_svg());
         let (rx, ry) = frame.px(point_of(u.rendezvous));
         d = d.raw(&format!(
             "<circle class=\"rendezvous\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#fff\" stroke=\"{colour}\" stroke-width=\"1.5\"/>",
@@ -148,11 +148,8 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
                 fmt_num(mx),
                 fmt_num(my)
             ));
-            labels.push(
-                Label::new(&text, mx + 8.0, my - 6.0, 9.0)
-                    .colour(colour)
-                    .to_svg(),
-            );
+            let (lx, ly) = placer.place(&text, 9.0, (mx, my), (mx + 8.0, my - 6.0));
+            labels.push(Label::new(&text, lx, ly, 9.0).colour(colour).to_svg());
         }
     }
     d = scale_bar(d, &frame, area.width_m(), (x0, y0), &mut labels);
@@ -163,6 +160,33 @@ pub fn map_svg(report: &Report, scenario: &ValidScenario) -> String {
     let mut svg = d.into_document().to_string();
     svg.push('\n');
     svg
+}
+
+/// A placer for the map's point labels with every marker already blocked: the targets'
+/// circles, the start squares, the rendezvous circles and the loop or detour dots (their
+/// drawn extents, pixels), so that no label covers a marker. Labels stay left of the legend.
+fn marker_placer(report: &Report, scenario: &ValidScenario, frame: &Frame) -> LabelPlacer {
+    let mut placer = LabelPlacer::new(PixelBox {
+        x0: 0.0,
+        y0: 0.0,
+        x1: frame.width_px(),
+        y1: frame.height_px(),
+    });
+    for t in scenario.targets() {
+        let (x, y) = frame.px(t.position);
+        placer.block(PixelBox::around(x, y, 6.0));
+    }
+    for u in &report.uavs {
+        let (sx, sy) = frame.px(point_of(u.start));
+        placer.block(PixelBox::around(sx, sy, 4.0));
+        let (rx, ry) = frame.px(point_of(u.rendezvous));
+        placer.block(PixelBox::around(rx, ry, 3.5));
+        if let Some((at, _)) = maneuver_label(&u.uav_id, &u.maneuver) {
+            let (mx, my) = frame.px(at);
+            placer.block(PixelBox::around(mx, my, 4.0));
+        }
+    }
+    placer
 }
 
 fn point_of(p: PoseReport) -> Point2 {

@@ -9,6 +9,7 @@
 //! so tests and scripts can count them.
 
 mod figures;
+pub mod placement;
 pub mod text;
 
 use std::fmt::Write as _;
