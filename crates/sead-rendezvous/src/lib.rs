@@ -39,8 +39,10 @@
 //! - **Speed profile.** Every maneuver flies one constant speed over its whole path; the
 //!   separation stage ([`separate`], beyond the paper, which ignores collisions between
 //!   UAVs) may give a UAV two speeds within its range that keep its arrival time, so that
-//!   every pair keeps a minimum distance; [`closest_approach`] measures it with a certified
-//!   bound.
+//!   every pair keeps a minimum distance, or, where no speed change can (head-on, one
+//!   corridor), a holding loop ([`separate_with_holding`]); [`closest_approach`] measures
+//!   it with a certified bound. [`path_clearance`] gives a path's exact smallest threat
+//!   clearance and where.
 //!
 //! This crate depends on sead-geom, sead-dubins and sead-swarm (for the simplex) only; it
 //! must not depend on sead-ppg or sead-sim. It knows nothing about how paths were found.
@@ -65,7 +67,9 @@
 //! }
 //! ```
 
+mod clearance;
 mod error;
+mod holding;
 mod leg;
 mod maneuver;
 pub mod paper;
@@ -74,7 +78,11 @@ mod profile;
 mod schedule;
 mod separation;
 
+pub use clearance::{
+    CLEARANCE_TOLERANCE_M, MAX_CLEARANCE_EVALUATIONS, PathClearance, path_clearance,
+};
 pub use error::RendezvousError;
+pub use holding::{HoldingSpace, LOOP_POINTS, MAX_HOLDING_LOOPS, RADIUS_STEPS};
 pub use leg::Leg;
 pub use maneuver::{
     DetourParams, Lengthened, PathChange, fixed_length_dubins, insert_detour, insert_loops,
@@ -90,4 +98,5 @@ pub use sead_swarm::{SwarmRng, rng_from_seed};
 pub use separation::{
     Approach, CLOSEST_APPROACH_TOLERANCE_M, Conflict, MAX_REFINEMENTS, Resolution,
     SeparationOutcome, SeparationParams, TimedFlight, closest_approach, pair_approaches, separate,
+    separate_with_holding,
 };

@@ -22,13 +22,27 @@
 //! `|v1 - v|` first, then the split), and the first one that keeps this UAV separated from
 //! every other is taken. Each accepted change fixes at least one conflict and breaks none, so
 //! the search ends; a pair no candidate separates is reported as a [`Conflict`].
+//!
+//! **Holding loops** ([`separate_with_holding`]). A speed change only moves *where* two UAVs
+//! meet along their paths; two UAVs flying one corridor head-on (or crossing close to their
+//! rendezvous points) meet whatever their speeds. When no two-speed profile separates a pair,
+//! the UAV of the pair with more slack (the larger `T v_max - D`) is given a holding loop
+//! instead of its rendezvous maneuver: its original path with a full circle (radius `>=
+//! r_max`) inserted at one of a grid of points, clear of its threats, flown at one speed or
+//! at two, always arriving at its target time (see [`crate::holding`]). The candidate is
+//! accepted under the same rule: it keeps this UAV separated from every other UAV, checked
+//! exactly with [`closest_approach`].
+//!
+//! The separation of a pair is [`SeparationParams::required_m`]: the default, or a per-pair
+//! value (e.g. UAVs flying different altitude layers).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use sead_dubins::Airframe;
 use sead_geom::{Point2, Primitive, Vec2};
 
-use crate::{FlightPath, RendezvousError, Schedule, SpeedProfile};
+use crate::holding::{self, HoldingSpace};
+use crate::{FlightPath, PathChange, RendezvousError, Schedule, SpeedProfile};
 
 /// Certified tolerance of [`closest_approach`], metres: the true closest distance lies in
 /// `[distance_m - tolerance, distance_m]` (unless the budget ran out, see
@@ -253,8 +267,12 @@ pub fn closest_approach(a: &TimedFlight<'_>, b: &TimedFlight<'_>) -> Option<Appr
 /// Settings of [`separate`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct SeparationParams {
-    /// The distance every pair must keep while both fly, metres (finite, >= 0).
+    /// The distance every pair must keep while both fly, metres (finite, >= 0), unless
+    /// `pair_separation_m` gives the pair its own.
     pub separation_m: f64,
+    /// Per-pair separations, metres (finite, >= 0), keyed by schedule indices `(a, b)`,
+    /// `a < b` (default: none).
+    pub pair_separation_m: BTreeMap<(usize, usize), f64>,
     /// Split points tried: fractions `1 / split_steps .. (split_steps - 1) / split_steps` of
     /// the path (default 8, >= 2).
     pub split_steps: u32,
@@ -268,9 +286,19 @@ impl SeparationParams {
     pub fn new(separation_m: f64) -> Self {
         Self {
             separation_m,
+            pair_separation_m: BTreeMap::new(),
             split_steps: 8,
             speed_steps: 16,
         }
+    }
+
+    /// The separation pair `(a, b)` must keep (either order), metres.
+    pub fn required_m(&self, a: usize, b: usize) -> f64 {
+        let key = (a.min(b), a.max(b));
+        self.pair_separation_m
+            .get(&key)
+            .copied()
+            .unwrap_or(self.separation_m)
     }
 
     fn check(&self) -> Result<(), RendezvousError> {
@@ -282,6 +310,16 @@ impl SeparationParams {
         };
         if !(self.separation_m.is_finite() && self.separation_m >= 0.0) {
             return bad("separation_m", "must be finite and >= 0");
+        }
+        if self
+            .pair_separation_m
+            .iter()
+            .any(|(&(a, b), &d)| a >= b || !(d.is_finite() && d >= 0.0))
+        {
+            return bad(
+                "pair_separation_m",
+                "every pair must be (a, b) with a < b and a finite separation >= 0",
+            );
         }
         if self.split_steps < 2 {
             return bad("split_steps", "must be at least 2");
@@ -326,6 +364,10 @@ pub struct Resolution {
     pub first_mps: f64,
     /// Speed after the split, m/s.
     pub second_mps: f64,
+    /// The path change made with the profile: [`PathChange::None`] for a speed change alone,
+    /// [`PathChange::Loops`] for a holding loop on the UAV's original path (which then
+    /// replaces its rendezvous maneuver; see [`separate_with_holding`]).
+    pub path_change: PathChange,
     /// The closest approach of the two UAVs afterwards, metres (certified lower bound).
     pub after_m: f64,
 }
@@ -366,18 +408,34 @@ pub fn separate(
     airframes: &[Airframe],
     params: &SeparationParams,
 ) -> Result<SeparationOutcome, RendezvousError> {
+    separate_with_holding(schedule, airframes, &[], params)
+}
+
+/// [`separate`], and where no speed profile separates a pair, a holding loop on the original
+/// path of one of its UAVs (see the module docs). `holding` gives every UAV's original path
+/// and threats in schedule order, or is empty (no loops: [`separate`]).
+///
+/// # Errors
+/// [`RendezvousError::InvalidParameter`] for bad `params`, or an airframe or holding count
+/// that is not the schedule's.
+pub fn separate_with_holding(
+    schedule: &mut Schedule,
+    airframes: &[Airframe],
+    holding: &[HoldingSpace<'_>],
+    params: &SeparationParams,
+) -> Result<SeparationOutcome, RendezvousError> {
     params.check()?;
-    if airframes.len() != schedule.uavs.len() {
+    let n = schedule.uavs.len();
+    if airframes.len() != n || !(holding.is_empty() || holding.len() == n) {
         return Err(RendezvousError::InvalidParameter {
             name: "airframes",
             reason: format!(
-                "{} airframes for {} UAVs",
+                "{} airframes and {} holding spaces for {n} UAVs",
                 airframes.len(),
-                schedule.uavs.len()
+                holding.len()
             ),
         });
     }
-    let sep = params.separation_m;
     let mut approaches = pair_approaches(schedule);
     let mut given_up: BTreeSet<(usize, usize)> = BTreeSet::new();
     let mut resolutions = Vec::new();
@@ -385,21 +443,30 @@ pub fn separate(
         let worst = approaches
             .iter()
             .filter_map(|&(a, b, c)| c.map(|c| (a, b, c)))
-            .filter(|&(a, b, c)| c.lower_bound_m < sep && !given_up.contains(&(a, b)))
+            .filter(|&(a, b, c)| {
+                c.lower_bound_m < params.required_m(a, b) && !given_up.contains(&(a, b))
+            })
             .min_by(|x, y| x.2.lower_bound_m.total_cmp(&y.2.lower_bound_m));
         let Some((a, b, approach)) = worst else { break };
         let conflict = Conflict {
             a,
             b,
             approach,
-            separation_m: sep,
+            separation_m: params.required_m(a, b),
         };
-        match resolve(schedule, airframes, params, a, b) {
-            Some((changed, split_m, first_mps, second_mps, profile)) => {
-                let u = &mut schedule.uavs[changed];
-                u.profile = profile;
-                u.arrival_s = u.launch_s + u.profile.duration_s();
-                u.eta_error_s = (u.arrival_s - u.target_arrival_s).abs();
+        let change = resolve(schedule, airframes, params, a, b)
+            .or_else(|| holding::resolve(schedule, airframes, holding, params, a, b));
+        match change {
+            Some(change) => {
+                let Change {
+                    uav: changed,
+                    split_m,
+                    first_mps,
+                    second_mps,
+                    path_change,
+                    ..
+                } = change;
+                change.apply(&mut schedule.uavs[changed]);
                 approaches = pair_approaches(schedule);
                 let after_m = approaches
                     .iter()
@@ -412,6 +479,7 @@ pub fn separate(
                     split_m,
                     first_mps,
                     second_mps,
+                    path_change,
                     after_m,
                 });
             }
@@ -423,12 +491,12 @@ pub fn separate(
     let unresolved = approaches
         .iter()
         .filter_map(|&(a, b, c)| c.map(|c| (a, b, c)))
-        .filter(|&(_, _, c)| c.lower_bound_m < sep)
+        .filter(|&(a, b, c)| c.lower_bound_m < params.required_m(a, b))
         .map(|(a, b, approach)| Conflict {
             a,
             b,
             approach,
-            separation_m: sep,
+            separation_m: params.required_m(a, b),
         })
         .collect();
     Ok(SeparationOutcome {
@@ -439,22 +507,46 @@ pub fn separate(
 }
 
 /// A two-speed profile: (split, first speed, second speed, profile).
-type Candidate = (f64, f64, f64, SpeedProfile);
+pub(crate) type Candidate = (f64, f64, f64, SpeedProfile);
 
-/// The two-speed profiles of UAV `k` that keep its arrival time, in the order tried.
-fn candidates(
-    schedule: &Schedule,
+/// One accepted change of one UAV: its new profile, and its new path when a holding loop
+/// replaced its maneuver.
+pub(crate) struct Change {
+    pub(crate) uav: usize,
+    pub(crate) split_m: f64,
+    pub(crate) first_mps: f64,
+    pub(crate) second_mps: f64,
+    pub(crate) profile: SpeedProfile,
+    pub(crate) path_change: PathChange,
+    /// The new path and maneuver, with a holding loop.
+    pub(crate) path: Option<(FlightPath, crate::Maneuver)>,
+}
+
+impl Change {
+    fn apply(self, u: &mut crate::UavSchedule) {
+        if let Some((path, maneuver)) = self.path {
+            u.speed_mps = maneuver.speed_mps();
+            u.maneuver = maneuver;
+            u.path = path;
+        }
+        u.profile = self.profile;
+        u.arrival_s = u.launch_s + u.profile.duration_s();
+        u.eta_error_s = (u.arrival_s - u.target_arrival_s).abs();
+    }
+}
+
+/// The two-speed profiles along `path` that fly it in `flight_s`, in the order tried:
+/// smallest `|v1 - v0|` first (`v0` the constant speed), then the split.
+pub(crate) fn candidates(
+    path: &FlightPath,
+    flight_s: f64,
     airframe: &Airframe,
     params: &SeparationParams,
-    k: usize,
 ) -> Vec<Candidate> {
-    let u = &schedule.uavs[k];
-    let length_m = u.path.length_m();
-    // The flight time the new profile must keep: from the launch to the target arrival.
-    let target_s = u.target_arrival_s - u.launch_s;
-    let v0 = length_m / target_s;
+    let length_m = path.length_m();
+    let v0 = length_m / flight_s;
     let (vmin, vmax) = (airframe.min_speed_mps(), airframe.max_speed_mps());
-    let min_radius_m = u.path.min_arc_radius_m();
+    let min_radius_m = path.min_arc_radius_m();
     let flyable =
         |v: f64| airframe.allows_speed(v) && airframe.radius_at(v) <= min_radius_m * (1.0 + 1e-12);
     let mut out: Vec<(f64, u32, Candidate)> = Vec::new();
@@ -465,7 +557,7 @@ fn candidates(
         }
         for j in 1..params.split_steps {
             let split_m = length_m * f64::from(j) / f64::from(params.split_steps);
-            let rest_s = target_s - split_m / v1;
+            let rest_s = flight_s - split_m / v1;
             if rest_s <= 0.0 {
                 continue;
             }
@@ -481,31 +573,50 @@ fn candidates(
     out.into_iter().map(|(_, _, c)| c).collect()
 }
 
+/// UAV `k` flown as `mine` keeps its separation from every other UAV of `schedule`
+/// (`partner` checked first: most candidates fail there).
+pub(crate) fn clear_of_others(
+    schedule: &Schedule,
+    params: &SeparationParams,
+    k: usize,
+    partner: usize,
+    mine: &TimedFlight<'_>,
+) -> bool {
+    std::iter::once(partner)
+        .chain((0..schedule.uavs.len()).filter(|&o| o != k && o != partner))
+        .all(|o| {
+            closest_approach(mine, &schedule.uavs[o].timed_flight())
+                .is_none_or(|c| c.lower_bound_m >= params.required_m(k, o))
+        })
+}
+
 /// The first candidate of UAV `b`, then of UAV `a`, that keeps it separated from every
-/// other UAV: (changed UAV, split, first speed, second speed, profile).
+/// other UAV.
 fn resolve(
     schedule: &Schedule,
     airframes: &[Airframe],
     params: &SeparationParams,
     a: usize,
     b: usize,
-) -> Option<(usize, f64, f64, f64, SpeedProfile)> {
+) -> Option<Change> {
     for (k, partner) in [(b, a), (a, b)] {
         let u = &schedule.uavs[k];
-        // The partner first: most candidates fail there.
-        let mut others: Vec<usize> = vec![partner];
-        others.extend((0..schedule.uavs.len()).filter(|&o| o != k && o != partner));
-        for (split_m, v1, v2, profile) in candidates(schedule, &airframes[k], params, k) {
+        let flight_s = u.target_arrival_s - u.launch_s;
+        for (split_m, v1, v2, profile) in candidates(&u.path, flight_s, &airframes[k], params) {
             let mine = TimedFlight {
                 profile: &profile,
                 ..u.timed_flight()
             };
-            let clear = others.iter().all(|&o| {
-                closest_approach(&mine, &schedule.uavs[o].timed_flight())
-                    .is_none_or(|c| c.lower_bound_m >= params.separation_m)
-            });
-            if clear {
-                return Some((k, split_m, v1, v2, profile));
+            if clear_of_others(schedule, params, k, partner, &mine) {
+                return Some(Change {
+                    uav: k,
+                    split_m,
+                    first_mps: v1,
+                    second_mps: v2,
+                    profile,
+                    path_change: PathChange::None,
+                    path: None,
+                });
             }
         }
     }

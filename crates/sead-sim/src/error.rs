@@ -250,6 +250,20 @@ pub enum ProblemKind {
         /// Field path of the first use.
         first_path: String,
     },
+    /// A `separation_layers` altitude that no UAV flies.
+    #[error("no UAV flies at altitude {altitude_m} m (the UAVs' altitudes: {known})")]
+    UnknownLayer {
+        /// The altitude named, metres.
+        altitude_m: f64,
+        /// The altitudes the UAVs fly, metres, comma-separated.
+        known: String,
+    },
+    /// A pair of layers given twice in `separation_layers`.
+    #[error("this pair of layers is given twice (first at {first_path})")]
+    LayersTwice {
+        /// Where it is first given.
+        first_path: String,
+    },
     /// A rendezvous point or an arrival offset names a UAV that does not exist.
     #[error("unknown UAV id {uav_id:?} (known: {known})")]
     UnknownUav {

@@ -340,8 +340,9 @@ fn separation_markdown(out: &mut String, report: &Report) {
     {
         let _ = writeln!(
             out,
-            "\nClosest approach between two UAVs: {:.1} m ({} and {}, at {:.1} s).",
-            c.distance_m, c.uav_a, c.uav_b, c.time_s
+            "\nClosest approach between two UAVs: {:.1} m ({} and {}, at {:.1} s; their \
+             separation {:.1} m).",
+            c.distance_m, c.uav_a, c.uav_b, c.time_s, c.separation_m
         );
     }
     if report.conflicts.is_empty() {
@@ -350,18 +351,12 @@ fn separation_markdown(out: &mut String, report: &Report) {
     let _ = writeln!(out, "\n## Separation conflicts\n");
     let _ = writeln!(
         out,
-        "| UAVs | closest m | at s | where (a; b) | resolution | after m |"
+        "| UAVs | closest m | separation m | at s | where (a; b) | resolution | after m |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|");
     for c in &report.conflicts {
         let (resolution, after) = match &c.resolution {
-            Some(r) => (
-                format!(
-                    "{} flies {:.2} m/s for {:.0} m, then {:.2} m/s (same arrival)",
-                    r.uav_id, r.first_mps, r.split_m, r.second_mps
-                ),
-                format!("{:.1}", r.after_m),
-            ),
+            Some(r) => (r.action.clone(), format!("{:.1}", r.after_m)),
             None => (
                 format!("**none found** ({:.1} m short)", c.shortfall_m),
                 "-".to_owned(),
@@ -369,10 +364,11 @@ fn separation_markdown(out: &mut String, report: &Report) {
         };
         let _ = writeln!(
             out,
-            "| {} and {} | {:.1} | {:.1} | ({:.0}, {:.0}); ({:.0}, {:.0}) | {resolution} | {after} |",
+            "| {} and {} | {:.1} | {:.1} | {:.1} | ({:.0}, {:.0}); ({:.0}, {:.0}) | {resolution} | {after} |",
             c.uav_a,
             c.uav_b,
             c.distance_m,
+            c.separation_m,
             c.time_s,
             c.a_at.x_m,
             c.a_at.y_m,

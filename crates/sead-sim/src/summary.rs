@@ -166,6 +166,25 @@ impl fmt::Display for Summary<'_> {
         }
         let _ = write!(planner, ", seed {}", p.seed);
         writeln!(f, "{planner}")?;
+        // Shown only with layer rules, so that other summaries read as before.
+        if !s.separation_layers().is_empty() {
+            let layers: Vec<String> = s
+                .separation_layers()
+                .iter()
+                .map(|l| {
+                    format!(
+                        "{} m / {} m: {} m",
+                        l.altitudes_m[0], l.altitudes_m[1], l.separation_m
+                    )
+                })
+                .collect();
+            writeln!(
+                f,
+                "separation: {} m; altitude layers {}",
+                s.separation_m(),
+                layers.join(", ")
+            )?;
+        }
         match s.arrival() {
             ArrivalMode::Simultaneous => writeln!(f, "arrival: simultaneous"),
             ArrivalMode::Offsets { .. } => {

@@ -1,13 +1,15 @@
 //! Separation: the certified closest approach against dense brute-force sampling, and the
-//! conflict resolution's invariants (arrival kept, speeds in range, pairs separated).
+//! conflict resolution's invariants (arrival kept, speeds in range, pairs separated); the
+//! exact threat clearance of a path against dense sampling.
 
 use proptest::prelude::*;
 use sead_dubins::Airframe;
-use sead_geom::ThreatField;
 use sead_geom::{Arc, Point2, Pose2, Primitive, Segment};
+use sead_geom::{ThreatField, ThreatSpec};
 use sead_rendezvous::{
-    ArrivalMode, CLOSEST_APPROACH_TOLERANCE_M, FlightPath, Leg, SeparationParams, SpeedProfile,
-    TimedFlight, closest_approach, coordinate, pair_approaches, rng_from_seed, separate,
+    ArrivalMode, CLOSEST_APPROACH_TOLERANCE_M, FlightPath, HoldingSpace, Leg, Maneuver, PathChange,
+    SeparationParams, SpeedProfile, TimedFlight, closest_approach, coordinate, pair_approaches,
+    path_clearance, rng_from_seed, separate, separate_with_holding,
 };
 
 /// A random G1 path of segments and arcs from a random pose.
@@ -64,6 +66,40 @@ proptest! {
 
     /// The certified bound never exceeds any sampled distance, and the distance found is
     /// attained and within the sampling error of the sampled minimum.
+    /// The exact smallest clearance is never above any dense sample's clearance and within
+    /// half the sample spacing of the smallest (clearance is 1-Lipschitz along the path), and
+    /// the point given is on the path and attains it within the tolerance.
+    #[test]
+    fn path_clearance_brackets_dense_sampling(
+        p in path(),
+        threats in prop::collection::vec(
+            (0u8..3, -2500.0..2500.0f64, -2500.0..2500.0f64, 50.0..900.0f64, 1.1..3.0f64, -3.2..3.2f64),
+            1..4,
+        ),
+    ) {
+        let specs: Vec<ThreatSpec> = threats
+            .iter()
+            .map(|&(kind, x, y, size, ratio, az)| match kind {
+                0 => ThreatSpec::Circle { center_m: [x, y], radius_m: size },
+                1 => ThreatSpec::Triangle { center_m: [x, y], side_m: 2.0 * size, azimuth_rad: az },
+                _ => ThreatSpec::Ellipse { center_m: [x, y], semi_minor_m: size, axis_ratio: ratio, azimuth_rad: az },
+            })
+            .collect();
+        let field = ThreatField::from_specs(&specs, 0.0).unwrap();
+        let c = path_clearance(&p, &field).unwrap();
+        let step_m = 0.25;
+        let n = (p.length_m() / step_m).ceil() as usize;
+        let sampled = (0..=n)
+            .map(|k| (k as f64 * step_m).min(p.length_m()))
+            .map(|s| field.clearance_m(p.pose_at(s).position))
+            .fold(f64::INFINITY, f64::min);
+        prop_assert!(c.clearance_m <= sampled + 1e-6, "{c:?} vs {sampled}");
+        prop_assert!(c.clearance_m >= sampled - step_m / 2.0 - 1e-6, "{c:?} vs {sampled}");
+        prop_assert!(c.point.distance(p.pose_at(c.at_m).position) < 1e-6);
+        prop_assert!((field.clearance_m(c.point) - c.point_clearance_m).abs() < 1e-9);
+        prop_assert!(c.point_clearance_m <= c.clearance_m + 2e-3, "{c:?}");
+    }
+
     #[test]
     fn closest_approach_brackets_dense_sampling(
         pa in path(), pb in path(),
@@ -190,4 +226,78 @@ fn fixed_speeds_cannot_be_separated() {
     let c = &out.unresolved[0];
     assert!((c.shortfall_m() - 100.0).abs() < 1e-2, "{c:?}");
     assert!((c.approach.time_s - 6000.0 * 2f64.sqrt() / 2.0 / 60.0).abs() < 1e-6);
+}
+
+/// Head-on in one corridor (40 m apart): no speed profile separates them (they meet
+/// somewhere in the corridor whatever the speeds), a holding loop on A's path does, with
+/// every arrival kept; checked against dense sampling.
+#[test]
+fn a_head_on_pair_is_separated_by_a_holding_loop() {
+    let quick = Airframe::new(40.0, 80.0, 0.5).unwrap();
+    let fixed = Airframe::new(60.0, 60.0, 0.5).unwrap();
+    let a = Segment::new(Point2::new(0.0, 0.0), Point2::new(10_000.0, 0.0));
+    let b = Segment::new(Point2::new(10_000.0, 40.0), Point2::new(0.0, 40.0));
+    let legs = vec![
+        Leg::new("A", vec![a.into()], quick).unwrap(),
+        Leg::new("B", vec![b.into()], fixed).unwrap(),
+    ];
+    let field = ThreatField::new(vec![]);
+    let airframes = [quick, fixed];
+    let params = SeparationParams::new(100.0);
+    let plan = || {
+        coordinate(
+            &legs,
+            &ArrivalMode::Simultaneous,
+            &field,
+            &mut rng_from_seed(1),
+        )
+    };
+    let mut speeds_only = plan().unwrap();
+    let out = separate(&mut speeds_only, &airframes, &params).unwrap();
+    assert_eq!(out.unresolved.len(), 1, "{out:?}");
+    let mut schedule = plan().unwrap();
+    let holding: Vec<HoldingSpace<'_>> = legs
+        .iter()
+        .map(|l| HoldingSpace {
+            original: l.path(),
+            field: &field,
+            area: None,
+        })
+        .collect();
+    let out = separate_with_holding(&mut schedule, &airframes, &holding, &params).unwrap();
+    assert!(out.unresolved.is_empty(), "{out:?}");
+    assert_eq!(out.resolutions.len(), 1);
+    let r = &out.resolutions[0];
+    assert_eq!(r.changed, 0);
+    let PathChange::Loops { radius_m, .. } = r.path_change else {
+        panic!("{r:?}");
+    };
+    assert!(radius_m >= quick.r_max_m());
+    let u = &schedule.uavs[0];
+    assert!(matches!(u.maneuver, Maneuver::Circling { loops: 1, .. }));
+    assert!((u.arrival_s - u.target_arrival_s).abs() < 1e-6);
+    assert!(u.profile.within(&quick));
+    assert!((u.profile.length_m() - u.path.length_m()).abs() < 1e-6);
+    let sampled = sampled_min_m(
+        &schedule.uavs[0].timed_flight(),
+        &schedule.uavs[1].timed_flight(),
+        0.01,
+    )
+    .unwrap();
+    assert!(sampled >= 100.0, "{sampled}");
+}
+
+/// A per-pair separation applies to that pair only.
+#[test]
+fn a_pair_separation_overrides_the_default() {
+    let mut params = SeparationParams::new(100.0);
+    params.pair_separation_m.insert((0, 2), 30.0);
+    assert_eq!(params.required_m(2, 0), 30.0);
+    assert_eq!(params.required_m(0, 1), 100.0);
+    params.pair_separation_m.insert((1, 1), 30.0);
+    let mut schedule = sead_rendezvous::Schedule {
+        reference_s: 0.0,
+        uavs: Vec::new(),
+    };
+    assert!(separate(&mut schedule, &[], &params).is_err());
 }

@@ -117,26 +117,21 @@ impl MissionPlan {
             sim.step_s
         )?;
         let mut header = false;
-        for fl in sim
-            .flights
-            .iter()
-            .filter(|fl| fl.min_clearance_m.is_finite())
-        {
+        for check in &self.checks {
+            let Some(c) = check.min_clearance else {
+                continue;
+            };
             if !header {
                 writeln!(
                     f,
-                    "Smallest clearance to a threat (inflated by the safety radius):"
+                    "Smallest clearance to a threat (inflated by the safety radius; exact, from the flown segments and arcs):"
                 )?;
                 header = true;
             }
             writeln!(
                 f,
                 "  {}: {:.1} m at ({:.0}, {:.0}) m, t = {:.1} s",
-                fl.uav_id,
-                fl.min_clearance_m,
-                fl.min_clearance_at.x,
-                fl.min_clearance_at.y,
-                fl.min_clearance_time_s
+                check.uav_id, c.clearance_m, c.point.x, c.point.y, check.min_clearance_time_s
             )?;
         }
         Ok(())
@@ -153,22 +148,20 @@ impl MissionPlan {
                 c.uav_b,
                 c.approach.time_s,
                 CLOSEST_APPROACH_TOLERANCE_M,
-                sep.separation_m,
+                c.separation_m,
                 if sep.held() { "kept" } else { "NOT kept" }
             )?;
         }
         for r in &sep.resolved {
             writeln!(
                 f,
-                "Conflict {} and {}: {:.1} m at t = {:.1} s, resolved: {} flies {:.2} m/s for {:.0} m, then {:.2} m/s (same arrival): now {:.1} m apart",
+                "Conflict {} and {}: {:.1} m at t = {:.1} s (separation {} m), resolved: {}: now {:.1} m apart",
                 r.conflict.uav_a,
                 r.conflict.uav_b,
                 r.conflict.approach.distance_m,
                 r.conflict.approach.time_s,
-                r.changed_uav,
-                r.first_mps,
-                r.split_m,
-                r.second_mps,
+                r.conflict.separation_m,
+                r.action(),
                 r.after_m
             )?;
         }

@@ -148,13 +148,13 @@ pub enum PipelineError {
     /// The rendezvous could not be coordinated (the error names the UAV and the numbers).
     #[error("rendezvous failed")]
     Rendezvous(#[from] RendezvousError),
-    /// Two UAVs come closer than the separation and no speed profile keeping every arrival
-    /// time separates them.
+    /// Two UAVs come closer than the separation and neither a speed profile nor a holding
+    /// loop keeping every arrival time separates them.
     #[error(
         "UAVs {uav_a} and {uav_b} come within {distance_m:.1} m of each other at t = {time_s:.1} s \
          ({uav_a} at ({:.0}, {:.0}) m, {uav_b} at ({:.0}, {:.0}) m), {shortfall_m:.1} m short of \
-         the separation {separation_m} m; no speed profile within their speed ranges keeps both \
-         arrival times and separates them (move a start or a rendezvous point, widen a speed \
+         the separation {separation_m} m; no speed profile or holding loop within their speed ranges \
+         keeps both arrival times and separates them (move a start or a rendezvous point, widen a speed \
          range, or lower separation_m)",
         a_at_m[0], a_at_m[1], b_at_m[0], b_at_m[1]
     )]
@@ -417,7 +417,7 @@ pub fn plan_mission_excluding(
     // Scenario order, whatever the stage each UAV failed at.
     failures.sort_by_key(|f| scenario.uav(&f.uav_id).map_or(usize::MAX, |u| u.index));
     observer(Progress::Stage(Stage::Separation));
-    let separation = separate::separate_uavs(scenario, &mut schedule)?;
+    let separation = separate::separate_uavs(scenario, &paths, &mut schedule)?;
     observer(Progress::Stage(Stage::Verification));
     let checks = verify::verify_all(scenario, &schedule);
     observer(Progress::Stage(Stage::Simulation));

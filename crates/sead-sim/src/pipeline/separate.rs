@@ -1,11 +1,18 @@
-//! The separation stage: every pair of UAVs kept `separation_m` apart while both fly, by
-//! speed profiles that keep every arrival time ([`sead_rendezvous::separate`]), and every
-//! pair's certified closest approach.
+//! The separation stage: every pair of UAVs kept its separation apart while both fly (the
+//! scenario's `separation_m`, or the `separation_layers` value of the pair's altitudes), by
+//! speed profiles that keep every arrival time and, where no speed change separates a pair
+//! (head-on, or one corridor), by a holding loop on the original path of the UAV with more
+//! time to spare ([`sead_rendezvous::separate_with_holding`]); and every pair's certified
+//! closest approach.
 
 use sead_geom::Point2;
-use sead_rendezvous::{Approach, Conflict, Schedule, SeparationParams, separate};
+use sead_rendezvous::{
+    Approach, Conflict, HoldingSpace, Leg, PathChange, Schedule, SeparationParams,
+    separate_with_holding,
+};
 
 use super::PipelineError;
+use super::UavPath;
 use crate::scenario::ValidScenario;
 
 /// The closest approach of two planned UAVs while both fly.
@@ -17,6 +24,9 @@ pub struct PairApproach {
     pub uav_b: String,
     /// Their certified closest approach.
     pub approach: Approach,
+    /// The separation this pair must keep, metres (`separation_m`, or the
+    /// `separation_layers` value of their altitudes).
+    pub separation_m: f64,
 }
 
 /// A conflict the separation stage resolved, and how.
@@ -32,8 +42,41 @@ pub struct ResolvedConflict {
     pub first_mps: f64,
     /// Its speed after the split, m/s.
     pub second_mps: f64,
+    /// The holding loop flown on its original path instead of its rendezvous maneuver
+    /// ([`PathChange::Loops`]), or [`PathChange::None`] for a speed change alone.
+    pub path_change: PathChange,
     /// The pair's certified closest approach afterwards, metres.
     pub after_m: f64,
+}
+
+impl ResolvedConflict {
+    /// What was done, in words (the same text in stdout, `summary.md` and `report.json`).
+    pub fn action(&self) -> String {
+        let speeds = if (self.first_mps - self.second_mps).abs() <= 1e-9 * self.first_mps {
+            format!("{:.2} m/s", self.first_mps)
+        } else {
+            format!(
+                "{:.2} m/s for {:.0} m, then {:.2} m/s",
+                self.first_mps, self.split_m, self.second_mps
+            )
+        };
+        match self.path_change {
+            PathChange::Loops {
+                loops,
+                at_m,
+                radius_m,
+                counter_clockwise,
+            } => format!(
+                "{} holds: {loops} {} loop{} of radius {radius_m:.0} m at {at_m:.0} m of its \
+                 original path (instead of its rendezvous maneuver), flying {speeds} (same \
+                 arrival)",
+                self.changed_uav,
+                if counter_clockwise { "left" } else { "right" },
+                if loops == 1 { "" } else { "s" },
+            ),
+            _ => format!("{} flies {speeds} (same arrival)", self.changed_uav),
+        }
+    }
 }
 
 /// What the separation stage did.
@@ -64,11 +107,18 @@ impl SeparationStage {
     }
 }
 
-fn pair(schedule: &Schedule, a: usize, b: usize, approach: Approach) -> PairApproach {
+fn pair(
+    schedule: &Schedule,
+    params: &SeparationParams,
+    a: usize,
+    b: usize,
+    approach: Approach,
+) -> PairApproach {
     PairApproach {
         uav_a: schedule.uavs[a].uav_id.clone(),
         uav_b: schedule.uavs[b].uav_id.clone(),
         approach,
+        separation_m: params.required_m(a, b),
     }
 }
 
@@ -86,39 +136,78 @@ fn not_separated(schedule: &Schedule, c: &Conflict) -> PipelineError {
     }
 }
 
-/// Resolves the conflicts of `schedule` (the planned UAVs of `scenario`, in order).
+/// Resolves the conflicts of `schedule` (the planned UAVs of `scenario`, in order; `paths`
+/// their flyable paths, in the same order, for the holding loops).
 pub(super) fn separate_uavs(
     scenario: &ValidScenario,
+    paths: &[UavPath],
     schedule: &mut Schedule,
 ) -> Result<SeparationStage, PipelineError> {
-    let airframes: Vec<_> = schedule
+    let uavs: Vec<_> = schedule
         .uavs
         .iter()
         .map(|u| {
-            scenario.uav(&u.uav_id).map(|v| v.airframe).ok_or_else(|| {
-                PipelineError::InvalidOption {
+            scenario
+                .uav(&u.uav_id)
+                .ok_or_else(|| PipelineError::InvalidOption {
                     name: "schedule",
                     reason: format!("UAV {} is not in the scenario", u.uav_id),
-                }
-            })
+                })
         })
         .collect::<Result<_, _>>()?;
+    let airframes: Vec<_> = uavs.iter().map(|u| u.airframe).collect();
     let separation_m = scenario.separation_m();
-    let out = separate(schedule, &airframes, &SeparationParams::new(separation_m))?;
+    let mut params = SeparationParams::new(separation_m);
+    for a in 0..uavs.len() {
+        for b in a + 1..uavs.len() {
+            let d = scenario.separation_between_m(uavs[a], uavs[b]);
+            if d != separation_m {
+                params.pair_separation_m.insert((a, b), d);
+            }
+        }
+    }
+    // The original path of each UAV, before its rendezvous maneuver: its flyable chain.
+    let originals: Vec<_> = paths
+        .iter()
+        .zip(&uavs)
+        .map(|(p, u)| Leg::from_chain(u.uav_id.clone(), &p.chain, u.airframe))
+        .collect::<Result<_, _>>()?;
+    let area = sead_geom::Aabb::from_points(scenario.area().min, scenario.area().max);
+    let holding: Vec<HoldingSpace<'_>> = if originals.len() == uavs.len() {
+        originals
+            .iter()
+            .zip(&uavs)
+            .map(|(leg, u)| HoldingSpace {
+                original: leg.path(),
+                field: u.threat_field(),
+                area: Some(area),
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let out = separate_with_holding(schedule, &airframes, &holding, &params)?;
     let approaches = out
         .approaches
         .iter()
-        .filter_map(|&(a, b, c)| c.map(|c| pair(schedule, a, b, c)))
+        .filter_map(|&(a, b, c)| c.map(|c| pair(schedule, &params, a, b, c)))
         .collect();
     let resolved = out
         .resolutions
         .iter()
         .map(|r| ResolvedConflict {
-            conflict: pair(schedule, r.conflict.a, r.conflict.b, r.conflict.approach),
+            conflict: pair(
+                schedule,
+                &params,
+                r.conflict.a,
+                r.conflict.b,
+                r.conflict.approach,
+            ),
             changed_uav: schedule.uavs[r.changed].uav_id.clone(),
             split_m: r.split_m,
             first_mps: r.first_mps,
             second_mps: r.second_mps,
+            path_change: r.path_change,
             after_m: r.after_m,
         })
         .collect();

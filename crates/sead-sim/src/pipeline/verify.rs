@@ -1,7 +1,7 @@
 //! The verification stage: every UAV's final path checked from its primitives alone.
 
 use sead_geom::{Pose2, Primitive, ThreatField, angle};
-use sead_rendezvous::{Schedule, SpeedProfile};
+use sead_rendezvous::{PathClearance, Schedule, SpeedProfile, path_clearance};
 
 use super::{ARRIVAL_TOLERANCE_S, HEADING_TOLERANCE_RAD, POSITION_TOLERANCE_M};
 use crate::scenario::{ValidScenario, ValidUav};
@@ -21,6 +21,12 @@ pub struct UavCheck {
     pub end_heading_error_rad: f64,
     /// Length inside the threats (inflated by the UAV's safety radius), metres (exact).
     pub exposure_m: f64,
+    /// The smallest clearance of the path to those threats, exact, and where
+    /// ([`sead_rendezvous::path_clearance`]); `None` without threats.
+    pub min_clearance: Option<PathClearance>,
+    /// When the UAV is at the smallest clearance, seconds (from its launch time and speed
+    /// profile).
+    pub min_clearance_time_s: f64,
     /// Every speed of the profile lies in `[v_min, v_max]`.
     pub speed_in_range: bool,
     /// Smallest over the arcs of radius minus `v / omega` at the fastest speed flown on the
@@ -40,6 +46,9 @@ impl UavCheck {
             && self.end_error_m <= POSITION_TOLERANCE_M
             && self.end_heading_error_rad <= HEADING_TOLERANCE_RAD
             && self.exposure_m == 0.0
+            && self
+                .min_clearance
+                .is_none_or(|c| c.clearance_m >= -POSITION_TOLERANCE_M)
             && self.speed_in_range
             && self.turn_radius_slack_m >= -POSITION_TOLERANCE_M
             && self.profile_gap_m <= POSITION_TOLERANCE_M
@@ -55,13 +64,18 @@ pub(super) fn verify_all(scenario: &ValidScenario, schedule: &Schedule) -> Vec<U
         .filter_map(|s| {
             let uav = scenario.uav(&s.uav_id)?;
             let field = uav.threat_field();
-            Some(verify(
+            let mut check = verify(
                 uav,
                 field,
                 s.primitives(),
                 &s.profile,
                 s.target_arrival_s - s.launch_s,
-            ))
+            );
+            check.min_clearance = path_clearance(&s.path, field);
+            check.min_clearance_time_s = check
+                .min_clearance
+                .map_or(s.launch_s, |c| s.launch_s + s.profile.time_at_s(c.at_m));
+            Some(check)
         })
         .collect()
 }
@@ -99,6 +113,8 @@ fn verify(
         end_error_m,
         end_heading_error_rad,
         exposure_m,
+        min_clearance: None,
+        min_clearance_time_s: 0.0,
         speed_in_range: !profile.sections().is_empty() && profile.within(&uav.airframe),
         turn_radius_slack_m,
         profile_gap_m: (profile.length_m() - length_m).abs(),

@@ -1,15 +1,15 @@
 //! Building a [`Report`] from a planned mission.
 
-use sead_geom::{Point2, Pose2, Primitive, ThreatField};
+use sead_geom::{Point2, Pose2, Primitive};
 use sead_ppg::PathObjective;
-use sead_rendezvous::{Maneuver, SpeedProfile, UavSchedule};
+use sead_rendezvous::{Maneuver, PathChange, SpeedProfile, UavSchedule};
 
 use super::{
     AirframeReport, CheckReport, ClearanceReport, ClosestApproach, ConflictReport, FORMAT_VERSION,
-    FailedUavReport, Generator, ManeuverReport, Outcome, Override, PathPiece, PlanningStatistics,
-    PointReport, PoseReport, Report, RunSettings, ScenarioEcho, SpeedChangeReport, SpeedSection,
-    SwarmObjective, TimeWindowReport, TurnDirection, UavReport, UavStatistics, UavStatus,
-    scenario_sha256,
+    FailedUavReport, Generator, HoldingLoopReport, ManeuverReport, Outcome, Override, PathPiece,
+    PlanningStatistics, PointReport, PoseReport, Report, RunSettings, ScenarioEcho,
+    SpeedChangeReport, SpeedSection, SwarmObjective, TimeWindowReport, TurnDirection, UavReport,
+    UavStatistics, UavStatus, scenario_sha256,
 };
 use crate::pipeline::{
     MissionPlan, PipelineError, PipelineOptions, UavCheck, UavFlight, UavPath, error_chain,
@@ -83,17 +83,10 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
         .zip(&plan.schedule.uavs)
         .zip(&plan.checks)
         .zip(&plan.simulation.flights)
-        .zip(&flights)
-        .filter_map(|((((path, sched), check), flight), samples)| {
+        .filter_map(|(((path, sched), check), flight)| {
             let uav = input.scenario.uav(&path.uav_id)?;
-            let mut report = uav_report(
-                uav,
-                path,
-                sched,
-                (check, flight),
-                samples,
-                (uav.threat_field(), plan.schedule.reference_s),
-            );
+            let mut report =
+                uav_report(uav, path, sched, (check, flight), plan.schedule.reference_s);
             if unseparated.contains(&uav.uav_id.as_str()) {
                 report.status = UavStatus::NotVerified;
             }
@@ -153,6 +146,7 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
             },
             simulation_step_s: step_s,
             separation_m: input.scenario.separation_m(),
+            separation_layers: input.scenario.separation_layers().to_vec(),
             overrides: input.overrides.to_vec(),
         },
         outcome: Outcome {
@@ -179,8 +173,7 @@ fn uav_report(
     path: &UavPath,
     sched: &UavSchedule,
     (check, flight): (&UavCheck, &UavFlight),
-    samples: &[FlightSample],
-    (field, reference_s): (&ThreatField, f64),
+    reference_s: f64,
 ) -> UavReport {
     let dpl_before_m = path.chain.length_m();
     let original = path.chain.primitives();
@@ -219,7 +212,11 @@ fn uav_report(
         target_arrival_s: sched.target_arrival_s,
         arrival_s: sched.arrival_s,
         eta_error_s: sched.eta_error_s,
-        min_clearance: min_clearance(samples, field),
+        min_clearance: check.min_clearance.map(|c| ClearanceReport {
+            distance_m: c.clearance_m,
+            time_s: check.min_clearance_time_s,
+            at: c.point.into(),
+        }),
         check: CheckReport {
             passed,
             max_gap_m: check.max_gap_m,
@@ -252,22 +249,6 @@ fn uav_report(
                 .collect(),
         },
     }
-}
-
-/// The smallest clearance over `samples` (the first sample where it is smallest).
-fn min_clearance(samples: &[FlightSample], field: &ThreatField) -> Option<ClearanceReport> {
-    let mut clearance: Option<ClearanceReport> = None;
-    for s in samples {
-        let d = field.clearance_m(s.position);
-        if d.is_finite() && clearance.is_none_or(|c| d < c.distance_m) {
-            clearance = Some(ClearanceReport {
-                distance_m: d,
-                time_s: s.t_s,
-                at: s.position.into(),
-            });
-        }
-    }
-    clearance
 }
 
 fn maneuver_report(m: &Maneuver, original: &[Primitive], added_m: f64) -> ManeuverReport {
@@ -388,6 +369,7 @@ fn closest_approaches(plan: &MissionPlan) -> Vec<ClosestApproach> {
             time_s: p.approach.time_s,
             a_at: p.approach.a_at.into(),
             b_at: p.approach.b_at.into(),
+            separation_m: p.separation_m,
         })
         .collect()
 }
@@ -399,15 +381,31 @@ fn conflicts(plan: &MissionPlan) -> Vec<ConflictReport> {
         uav_a: r.conflict.uav_a.clone(),
         uav_b: r.conflict.uav_b.clone(),
         distance_m: r.conflict.approach.lower_bound_m,
-        shortfall_m: sep.separation_m - r.conflict.approach.lower_bound_m,
+        shortfall_m: r.conflict.separation_m - r.conflict.approach.lower_bound_m,
         time_s: r.conflict.approach.time_s,
         a_at: r.conflict.approach.a_at.into(),
         b_at: r.conflict.approach.b_at.into(),
+        separation_m: r.conflict.separation_m,
         resolution: Some(SpeedChangeReport {
             uav_id: r.changed_uav.clone(),
             split_m: r.split_m,
             first_mps: r.first_mps,
             second_mps: r.second_mps,
+            holding_loop: match r.path_change {
+                PathChange::Loops {
+                    loops,
+                    at_m,
+                    radius_m,
+                    counter_clockwise,
+                } => Some(HoldingLoopReport {
+                    loops,
+                    at_m,
+                    radius_m,
+                    counter_clockwise,
+                }),
+                _ => None,
+            },
+            action: r.action(),
             after_m: r.after_m,
         }),
     });
@@ -420,8 +418,9 @@ fn conflicts(plan: &MissionPlan) -> Vec<ConflictReport> {
             time_s,
             a_at_m,
             b_at_m,
-            ..
+            separation_m,
         } => Some(ConflictReport {
+            separation_m: *separation_m,
             uav_a: uav_a.clone(),
             uav_b: uav_b.clone(),
             distance_m: *distance_m,

@@ -114,8 +114,12 @@ pub struct RunSettings {
     /// (`sead_sim::trajectory::bounded_step_s`).
     pub simulation_step_s: f64,
     /// The distance every pair of flying UAVs had to keep, metres: the scenario's
-    /// `separation_m` (default 100 m), or `--min-separation-m`.
+    /// `separation_m` (default 100 m), or `--min-separation-m`; a pair of altitude layers of
+    /// `separation_layers` keeps its own (each pair's is in `closest_approaches`).
     pub separation_m: f64,
+    /// The scenario's separation for pairs of altitude layers (empty: none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub separation_layers: Vec<crate::scenario::SeparationLayer>,
     /// The command-line options that replaced a scenario value, in the order given.
     pub overrides: Vec<Override>,
 }
@@ -155,8 +159,8 @@ pub struct Outcome {
     pub reference_time_s: f64,
     /// Largest absolute ETA error over the UAVs, seconds.
     pub max_eta_error_s: f64,
-    /// Smallest clearance of any simulated sample to any threat (inflated by the UAV's
-    /// safety radius), metres; `null` without threats.
+    /// Smallest clearance of any UAV's flown path to its threats (inflated by its safety
+    /// radius), metres, exact (`uavs[].min_clearance`); `null` without threats.
     pub min_clearance_m: Option<f64>,
     /// Simulated samples over every UAV.
     pub samples: usize,
@@ -282,8 +286,26 @@ pub struct ConflictReport {
     pub a_at: PointReport,
     /// Where the second UAV is.
     pub b_at: PointReport,
-    /// The speed change that resolved it; `null` when no speed profile could.
+    /// The separation this pair had to keep, metres (`separation_m`, or its altitude
+    /// layers' value from `separation_layers`).
+    #[serde(default)]
+    pub separation_m: f64,
+    /// The change that resolved it (a speed profile, or a holding loop with its speeds);
+    /// `null` when none could.
     pub resolution: Option<SpeedChangeReport>,
+}
+
+/// A holding loop flown instead of a UAV's rendezvous maneuver to keep the separation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct HoldingLoopReport {
+    /// Full circles flown.
+    pub loops: u32,
+    /// Arc length of the loop point on the UAV's original path, metres.
+    pub at_m: f64,
+    /// Loop radius, metres (at least r_max).
+    pub radius_m: f64,
+    /// Turning sense: counter-clockwise (left) when true.
+    pub counter_clockwise: bool,
 }
 
 /// A UAV flown at two speeds (keeping its arrival time) to keep the separation.
@@ -297,6 +319,13 @@ pub struct SpeedChangeReport {
     pub first_mps: f64,
     /// Speed after, m/s.
     pub second_mps: f64,
+    /// The holding loop inserted on the UAV's original path (replacing its rendezvous
+    /// maneuver) when a speed change alone could not separate the pair; `null` otherwise.
+    #[serde(default)]
+    pub holding_loop: Option<HoldingLoopReport>,
+    /// What was done, in words.
+    #[serde(default)]
+    pub action: String,
     /// The pair's certified closest distance afterwards, metres.
     pub after_m: f64,
 }
@@ -427,10 +456,10 @@ pub enum PathPiece {
 /// Where a flight comes closest to a threat.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ClearanceReport {
-    /// Distance to the nearest threat inflated by the UAV's safety radius, metres
-    /// (negative inside).
+    /// The smallest distance of the flown path to the threats inflated by the UAV's safety
+    /// radius, metres (negative inside), exact: from its segments and arcs, not from samples.
     pub distance_m: f64,
-    /// When, seconds after take-off (a simulated sample).
+    /// When the UAV is there, seconds (mission time).
     pub time_s: f64,
     /// Where.
     pub at: PointReport,
@@ -508,6 +537,9 @@ pub struct ClosestApproach {
     pub a_at: PointReport,
     /// Where the second UAV is.
     pub b_at: PointReport,
+    /// The separation this pair had to keep, metres.
+    #[serde(default)]
+    pub separation_m: f64,
 }
 
 /// Planning statistics summed over the UAVs.

@@ -91,6 +91,11 @@ pub struct Scenario {
     /// with a certified bound; the planner changes speed profiles to keep it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub separation_m: Option<f64>,
+    /// Separations for pairs of altitude layers: a pair of UAVs whose altitudes
+    /// ([`Scenario::altitude_m`]) are a rule's `altitudes_m` (either order) keeps that rule's
+    /// `separation_m` instead of the scenario's (default: none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub separation_layers: Vec<SeparationLayer>,
     /// The safety radius of every UAV that does not give its own `safety_radius_m`, metres
     /// (>= 0; default [`DEFAULT_SAFETY_RADIUS_M`], 0 m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -162,6 +167,19 @@ pub struct UavSpec {
     /// scenario's `default_altitude_m`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub altitude_m: Option<f64>,
+}
+
+/// The separation of the UAV pairs of two altitude layers (the same layer twice for the
+/// pairs within one layer).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SeparationLayer {
+    /// The two layers' altitudes, metres above home, as the UAVs give them (`altitude_m`,
+    /// or `default_altitude_m`); each must be some UAV's altitude.
+    pub altitudes_m: [f64; 2],
+    /// The distance (horizontal, in the plane) a UAV of one layer keeps from a UAV of the
+    /// other while both fly, metres (>= 0).
+    pub separation_m: f64,
 }
 
 /// The cruise altitude of a UAV that gives none when the scenario gives no

@@ -308,6 +308,7 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
         origin: None,
         default_altitude_m: None,
         separation_m: None,
+        separation_layers: Vec::new(),
         safety_radius_m: None,
         uavs,
         targets,

@@ -157,3 +157,87 @@ fn one_unreachable_uav_leaves_the_others_planned_and_reported() {
     // The picture of the others is drawn.
     assert!(dir.join("map.svg").exists());
 }
+
+#[test]
+fn a_head_on_pair_is_resolved_by_a_holding_loop_and_reported() {
+    let (out, dir) = run("head-on");
+    let stdout = text(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}\n{}",
+        text(&out.stderr)
+    );
+    assert!(stdout.contains("resolved: A holds: 1"), "{stdout}");
+    let r = report(&dir);
+    assert_eq!(r["outcome"]["verified"], true);
+    let conflicts = r["conflicts"].as_array().unwrap();
+    assert_eq!(conflicts.len(), 1);
+    let fix = &conflicts[0]["resolution"];
+    assert_eq!(fix["uav_id"], "A");
+    let held = &fix["holding_loop"];
+    assert_eq!(held["loops"], 1);
+    // r_max = v_max / omega = 80 / 0.5.
+    assert!(held["radius_m"].as_f64().unwrap() >= 160.0, "{held}");
+    assert!(fix["action"].as_str().unwrap().contains("holds"), "{fix}");
+    assert!(fix["after_m"].as_f64().unwrap() >= 100.0);
+    let a = &r["uavs"][0];
+    let arrival = a["arrival_s"].as_f64().unwrap();
+    let target = a["target_arrival_s"].as_f64().unwrap();
+    assert!((arrival - target).abs() < 1e-6);
+    let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    assert!(summary.contains("A holds: 1"), "{summary}");
+}
+
+#[test]
+fn a_layer_separation_applies_to_its_pair() {
+    let (out, dir) = run("layers");
+    let stdout = text(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}\n{}",
+        text(&out.stderr)
+    );
+    assert!(stdout.contains("separation 30 m kept"), "{stdout}");
+    let r = report(&dir);
+    assert_eq!(r["outcome"]["verified"], true);
+    let c = &r["closest_approaches"][0];
+    assert_eq!(c["separation_m"], 30.0);
+    let d = c["lower_bound_m"].as_f64().unwrap();
+    assert!((30.0..100.0).contains(&d), "{d}");
+    assert_eq!(r["settings"]["separation_layers"][0]["separation_m"], 30.0);
+}
+
+#[test]
+fn without_its_layer_rule_the_layered_pair_cannot_be_separated() {
+    let file = fixtures_dir().join("safety/layers.ron");
+    let mut s = sead_sim::scenario::load_file(&file).unwrap();
+    s.separation_layers.clear();
+    let valid = s.validate().unwrap();
+    let plan = sead_sim::pipeline::plan_mission(&valid, &Default::default()).unwrap();
+    assert!(!plan.separation.held());
+}
+
+#[test]
+fn bad_layer_rules_are_rejected_with_their_field() {
+    let file = fixtures_dir().join("safety/layers.ron");
+    let mut s = sead_sim::scenario::load_file(&file).unwrap();
+    let rule = s.separation_layers[0].clone();
+    let mut unknown = rule.clone();
+    unknown.altitudes_m = [120.0, 150.0];
+    let mut negative = rule.clone();
+    negative.altitudes_m = [120.0, 120.0];
+    negative.separation_m = -1.0;
+    let mut twice = rule.clone();
+    twice.altitudes_m = [180.0, 120.0];
+    s.separation_layers = vec![rule, unknown, negative, twice];
+    let e = s.validate().unwrap_err().to_string();
+    for part in [
+        "separation_layers[1].altitudes_m[1]: no UAV flies at altitude 150 m (the UAVs' altitudes: 120, 180)",
+        "separation_layers[2].separation_m: must be zero or positive, got -1 m",
+        "separation_layers[3].altitudes_m: this pair of layers is given twice (first at separation_layers[0])",
+    ] {
+        assert!(e.contains(part), "{part}\n{e}");
+    }
+}

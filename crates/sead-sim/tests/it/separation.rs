@@ -6,6 +6,7 @@
 
 use proptest::prelude::*;
 use sead_geom::{Primitive, ThreatSpec};
+use sead_rendezvous::PathChange;
 use sead_sim::pipeline::{PipelineOptions, plan_mission};
 use sead_sim::scenario::{PlannerKind, Scenario, parse_str};
 use sead_sim::trajectory::sample_profiled_flight;
@@ -86,6 +87,16 @@ proptest! {
         // A generated start may fall inside a threat: that scenario is rejected, not planned.
         let Ok(valid) = s.validate() else { return Ok(()) };
         let Ok(plan) = plan_mission(&valid, &PipelineOptions::default()) else { return Ok(()) };
+        // SEAD_PROP_COUNTS=1 (with --nocapture) prints each case's outcome, for counting.
+        if std::env::var_os("SEAD_PROP_COUNTS").is_some() {
+            let loops = plan.separation.resolved.iter().filter(|r| r.path_change != PathChange::None).count();
+            eprintln!(
+                "prop-safety: verified {} resolutions {} holding {}",
+                plan.verified(),
+                plan.separation.resolved.len(),
+                loops
+            );
+        }
         if !plan.verified() {
             return Ok(());
         }

@@ -43,6 +43,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
             safety_radius_m,
             launch_s: d.launch_s?,
             arrival_offset_s: checked.arrival_offsets_s.get(i).copied().unwrap_or(0.0),
+            altitude_m: s.altitude_m(u),
             threat_field: inflated_field(&threats, safety_radius_m)?,
         });
     }
@@ -72,6 +73,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
         planner: s.planner.clone(),
         arrival: s.arrival.clone(),
         separation_m: checked.separation_m,
+        separation_layers: s.separation_layers.clone(),
     })
 }
 

@@ -69,7 +69,7 @@ pub const TURN_RATE_RADPS: RealLimit = RealLimit {
 };
 /// Safety radii (scenario default and per UAV) and the separation: up to 100 km.
 pub const SAFETY_RADIUS_M: RealLimit = RealLimit {
-    field: "safety_radius_m, uavs[].safety_radius_m, separation_m",
+    field: "safety_radius_m, uavs[].safety_radius_m, separation_m, separation_layers[].separation_m",
     min: 0.0,
     max: 1.0e5,
     unit: "m",
@@ -190,6 +190,14 @@ pub const RRT_ITERATIONS: CountLimit = CountLimit {
     max: 1_000_000,
 };
 
+/// `separation_layers`: rules of one scenario (one per pair of the at most 256 layers is
+/// more than any real fleet flies; 1 024 keeps validation's pair checks small).
+pub const SEPARATION_LAYERS: CountLimit = CountLimit {
+    field: "separation_layers",
+    min: 0,
+    max: 1024,
+};
+
 /// Every real-valued limit, in the order of the docs' table.
 pub const REAL_LIMITS: [RealLimit; 12] = [
     COORDINATE_M,
@@ -207,7 +215,7 @@ pub const REAL_LIMITS: [RealLimit; 12] = [
 ];
 
 /// Every count limit, in the order of the docs' table.
-pub const COUNT_LIMITS: [CountLimit; 10] = [
+pub const COUNT_LIMITS: [CountLimit; 11] = [
     UAVS,
     TARGETS,
     THREATS,
@@ -218,6 +226,7 @@ pub const COUNT_LIMITS: [CountLimit; 10] = [
     POPULATION,
     ITERATIONS,
     RRT_ITERATIONS,
+    SEPARATION_LAYERS,
 ];
 
 impl RealLimit {

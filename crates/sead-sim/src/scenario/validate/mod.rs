@@ -77,6 +77,7 @@ fn build(s: &Scenario, cx: &mut Checker<'_>) -> Option<ValidScenario> {
     area::check_origin(s, cx);
     area::check_default_altitude(s, cx);
     let separation_m = safety::check_margins(s, cx);
+    safety::check_layers(s, cx);
     let ids = UavIds::of(s);
     let mut uavs = uavs::check_uavs(s, cx, &ids, area);
     let threats = threats::check_threats(s, cx);

@@ -60,6 +60,12 @@ pub(super) fn check_rendezvous_spacing(
         for a in 0..b {
             let Some((pa, _)) = goal(a) else { continue };
             let distance_m = pa.distance(pb);
+            let separation_m = super::valid::layer_separation_m(
+                &s.separation_layers,
+                s.altitude_m(&s.uavs[a]),
+                s.altitude_m(&s.uavs[b]),
+            )
+            .unwrap_or(separation_m);
             if offset(a) == offset(b) && distance_m < separation_m {
                 let position_path = path_b
                     .strip_suffix(".uav_id")
@@ -74,6 +80,58 @@ pub(super) fn check_rendezvous_spacing(
                     },
                 );
             }
+        }
+    }
+}
+
+/// Checks `separation_layers`: at most [`SEPARATION_LAYERS`](super::limits::SEPARATION_LAYERS)
+/// rules; every altitude some UAV's altitude (a rule for a layer nobody flies is a typo);
+/// every separation finite, >= 0 and within the limit of `separation_m`; no pair of layers
+/// given twice.
+pub(super) fn check_layers(s: &Scenario, cx: &mut Checker<'_>) {
+    let count = &super::limits::SEPARATION_LAYERS;
+    if !count.contains(s.separation_layers.len() as u64) {
+        cx.push(
+            "separation_layers".to_owned(),
+            count.problem(s.separation_layers.len() as u64),
+        );
+        return;
+    }
+    let flown: Vec<f64> = s.uavs.iter().map(|u| s.altitude_m(u)).collect();
+    let limit = &super::limits::SAFETY_RADIUS_M;
+    for (i, layer) in s.separation_layers.iter().enumerate() {
+        let path = format!("separation_layers[{i}]");
+        for (k, &altitude_m) in layer.altitudes_m.iter().enumerate() {
+            if !flown.contains(&altitude_m) {
+                let mut known: Vec<String> = flown.iter().map(|a| format!("{a}")).collect();
+                known.dedup();
+                cx.push(
+                    format!("{path}.altitudes_m[{k}]"),
+                    ProblemKind::UnknownLayer {
+                        altitude_m,
+                        known: known.join(", "),
+                    },
+                );
+            }
+        }
+        let separation_path = format!("{path}.separation_m");
+        if cx
+            .non_negative(separation_path.clone(), layer.separation_m, "m")
+            .is_some()
+        {
+            cx.within(separation_path, layer.separation_m, limit);
+        }
+        let same = |o: &crate::scenario::SeparationLayer| {
+            let ([a, b], [x, y]) = (layer.altitudes_m, o.altitudes_m);
+            (a == x && b == y) || (a == y && b == x)
+        };
+        if let Some(first) = s.separation_layers[..i].iter().position(same) {
+            cx.push(
+                format!("{path}.altitudes_m"),
+                ProblemKind::LayersTwice {
+                    first_path: format!("separation_layers[{first}]"),
+                },
+            );
         }
     }
 }

@@ -58,6 +58,9 @@ pub struct ValidUav {
     pub launch_s: f64,
     /// Arrival offset after the common arrival time, seconds (0 for simultaneous arrival).
     pub arrival_offset_s: f64,
+    /// Cruise altitude, metres above home (the file's `altitude_m`, else the scenario's
+    /// default): its layer for `separation_layers`.
+    pub altitude_m: f64,
     /// The scenario's threats inflated by `safety_radius_m` (the threats themselves when
     /// it is 0), built once during validation.
     pub(super) threat_field: ThreatField,
@@ -76,6 +79,7 @@ impl PartialEq for ValidUav {
             && self.safety_radius_m == other.safety_radius_m
             && self.launch_s == other.launch_s
             && self.arrival_offset_s == other.arrival_offset_s
+            && self.altitude_m == other.altitude_m
             && self.threat_field.threats() == other.threat_field.threats()
     }
 }
@@ -138,6 +142,7 @@ pub struct ValidScenario {
     pub(super) planner: PlannerSettings,
     pub(super) arrival: ArrivalMode,
     pub(super) separation_m: f64,
+    pub(super) separation_layers: Vec<crate::scenario::SeparationLayer>,
 }
 
 impl ValidScenario {
@@ -251,4 +256,32 @@ impl ValidScenario {
     pub fn separation_m(&self) -> f64 {
         self.separation_m
     }
+
+    /// The separation layer rules (checked: altitudes some UAV flies, separations >= 0, no
+    /// pair of layers twice).
+    pub fn separation_layers(&self) -> &[crate::scenario::SeparationLayer] {
+        &self.separation_layers
+    }
+
+    /// The separation UAVs `a` and `b` keep while both fly, metres: the `separation_layers`
+    /// value of their altitudes' pair, else [`ValidScenario::separation_m`].
+    pub fn separation_between_m(&self, a: &ValidUav, b: &ValidUav) -> f64 {
+        layer_separation_m(&self.separation_layers, a.altitude_m, b.altitude_m)
+            .unwrap_or(self.separation_m)
+    }
+}
+
+/// The separation of the first rule of `layers` for altitudes `a` and `b` (either order).
+pub(crate) fn layer_separation_m(
+    layers: &[crate::scenario::SeparationLayer],
+    a: f64,
+    b: f64,
+) -> Option<f64> {
+    layers
+        .iter()
+        .find(|l| {
+            let [x, y] = l.altitudes_m;
+            (x == a && y == b) || (x == b && y == a)
+        })
+        .map(|l| l.separation_m)
 }
