@@ -20,6 +20,23 @@ pub const PAPER_PENALTY_DELTA: f64 = 1.0e6;
 /// Fitness returned when a Dubins leg cannot be built (never for a validated request).
 const UNBUILDABLE_COST: f64 = 1e30;
 
+/// Relative slack of [`WaypointProblem`]'s floor of a Dubins chain length.
+const CHAIN_FLOOR_SLACK: f64 = 1e-9;
+
+/// Legs of a chain kept between its length and its hit count (longer chains compute the
+/// legs beyond again).
+const LEG_CACHE: usize = 16;
+
+/// How far a chain evaluation went.
+enum Chain {
+    /// The length, and the hits when they were asked for.
+    Done { length_m: f64, hits: Option<usize> },
+    /// Stopped: the fitness with these floors of the length and of J3 reaches the bound.
+    AtLeast { length_m: f64, j3: f64 },
+    /// A leg could not be built.
+    Unbuildable,
+}
+
 /// What the length term of the fitness measures.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum PathObjective {
@@ -58,6 +75,21 @@ pub struct FitnessTerms {
 }
 
 impl FitnessTerms {
+    /// Partial terms of an evaluation stopped because `length_floor_m + j` (the fitness
+    /// with `j`, a floor of the penalties) reached its bound.
+    fn at_least(length_floor_m: f64, waypoint_hits: usize, j: f64) -> Self {
+        Self {
+            length_m: length_floor_m,
+            waypoint_hits,
+            segment_hits: None,
+            chain_hits: None,
+            j1: j,
+            j2: 0.0,
+            j3: 0.0,
+            fitness: length_floor_m + j,
+        }
+    }
+
     /// J1 = J2 = 0 (and J3 = 0): the path satisfies the constraints.
     pub fn feasible(&self) -> bool {
         self.waypoint_hits == 0 && self.segment_hits == Some(0) && self.chain_hits.unwrap_or(0) == 0
@@ -156,6 +188,14 @@ impl<'f> WaypointProblem<'f> {
     ///
     /// `x` must have length 2L.
     pub fn terms(&self, x: &[f64]) -> FitnessTerms {
+        self.terms_below(x, f64::INFINITY)
+    }
+
+    /// [`WaypointProblem::terms`] computed only as far as needed to tell whether the fitness
+    /// is below `bound`: the same terms bit for bit when it is; otherwise, as soon as a
+    /// lower bound of the fitness reaches `bound`, terms whose `fitness` is that lower bound
+    /// (`>= bound`) and whose other fields are partial. With `bound = +inf` never partial.
+    fn terms_below(&self, x: &[f64], bound: f64) -> FitnessTerms {
         let n = self.waypoint_count;
         let delta = self.penalty_delta;
         let mut polyline_m = 0.0;
@@ -165,35 +205,78 @@ impl<'f> WaypointProblem<'f> {
                 .distance_squared(self.point(x, i + 1))
                 .sqrt();
         }
+        // The length term is never below this: the polyline itself, or a floor of the
+        // Dubins chain through the same points (see `chain_floor_m`). Each penalty only
+        // adds to it, so the evaluation stops once it, plus the penalties counted so far,
+        // reaches the bound.
+        let length_floor_m = match self.objective {
+            PathObjective::Polyline => polyline_m,
+            PathObjective::DubinsChain => self.chain_floor_m(polyline_m, polyline_m),
+        };
+        if length_floor_m >= bound {
+            return FitnessTerms::at_least(length_floor_m, 0, 0.0);
+        }
         // Eq. (16): middle waypoints only; start and goal are checked by the planner.
-        let waypoint_hits: usize = (1..=n)
-            .map(|i| self.count_point_hits(self.point(x, i)))
-            .sum();
+        let mut waypoint_hits = 0;
+        for i in 1..=n {
+            waypoint_hits += self.count_point_hits(self.point(x, i));
+            if waypoint_hits > 0 && length_floor_m + delta * waypoint_hits as f64 >= bound {
+                return FitnessTerms::at_least(
+                    length_floor_m,
+                    waypoint_hits,
+                    delta * waypoint_hits as f64,
+                );
+            }
+        }
         let j1 = delta * waypoint_hits as f64;
         // Eq. (18): J2 only when J1 = 0.
-        let segment_hits = (waypoint_hits == 0).then(|| {
-            (0..=n)
-                .map(|i| self.count_segment_hits(self.point(x, i), self.point(x, i + 1)))
-                .sum::<usize>()
-        });
+        let segment_hits = if waypoint_hits == 0 {
+            let mut hits = 0;
+            for i in 0..=n {
+                hits += self.count_segment_hits(self.point(x, i), self.point(x, i + 1));
+                // J1 = 0 here, so the fitness is at least length + delta * hits.
+                if hits > 0 && length_floor_m + delta * hits as f64 >= bound {
+                    return FitnessTerms::at_least(length_floor_m, 0, delta * hits as f64);
+                }
+            }
+            Some(hits)
+        } else {
+            None
+        };
         let j2 = delta * segment_hits.unwrap_or(0) as f64;
         let (length_m, chain_hits) = match self.objective {
             PathObjective::Polyline => (polyline_m, None),
-            PathObjective::DubinsChain => match self.chain_terms(x, segment_hits == Some(0)) {
-                Some(v) => v,
-                None => {
-                    return FitnessTerms {
-                        length_m: UNBUILDABLE_COST,
-                        waypoint_hits,
-                        segment_hits,
-                        chain_hits: None,
-                        j1,
-                        j2,
-                        j3: 0.0,
-                        fitness: UNBUILDABLE_COST,
-                    };
+            PathObjective::DubinsChain => {
+                // The fitness, given a length (or a floor of it) and J3 (or a floor of it).
+                let fitness_of = |length_m: f64, j3: f64| length_m + j1 + j2 + j3;
+                match self.chain_terms(x, segment_hits == Some(0), polyline_m, bound, fitness_of) {
+                    Chain::Done { length_m, hits } => (length_m, hits),
+                    Chain::AtLeast { length_m, j3 } => {
+                        return FitnessTerms {
+                            length_m,
+                            waypoint_hits,
+                            segment_hits,
+                            chain_hits: None,
+                            j1,
+                            j2,
+                            j3,
+                            fitness: fitness_of(length_m, j3),
+                        };
+                    }
+                    Chain::Unbuildable => {
+                        return FitnessTerms {
+                            length_m: UNBUILDABLE_COST,
+                            waypoint_hits,
+                            segment_hits,
+                            chain_hits: None,
+                            j1,
+                            j2,
+                            j3: 0.0,
+                            fitness: UNBUILDABLE_COST,
+                        };
+                    }
                 }
-            },
+            }
         };
         let j3 = delta * chain_hits.unwrap_or(0) as f64;
         FitnessTerms {
@@ -222,31 +305,107 @@ impl<'f> WaypointProblem<'f> {
         self.circles.count_segment(self.field.threats(), a, b)
     }
 
-    /// Dubins chain length and, when `count_hits`, its (piece, threat) intersections.
-    fn chain_terms(&self, x: &[f64], count_hits: bool) -> Option<(f64, Option<usize>)> {
+    /// A floor of the Dubins chain length through the path points of a polyline of length
+    /// `polyline_m`, given `rest_m`, the length of the polyline's legs not yet flown as Dubins
+    /// legs (all of it before the first): every Dubins leg is at least as long as its
+    /// chord, and the slack covers the rounding of the computed legs (the snapped turns of
+    /// at most 1e-12 rad, the tangency and concentric tolerances of 1e-10 r), which is far
+    /// below 1e-9 of the polyline plus one turn radius per leg.
+    #[inline]
+    fn chain_floor_m(&self, polyline_m: f64, rest_m: f64) -> f64 {
+        let legs = (self.waypoint_count + 1) as f64;
+        rest_m - CHAIN_FLOOR_SLACK * (polyline_m + legs * self.r_max_m)
+    }
+
+    /// The Dubins chain length and, when `count_hits`, its (piece, threat) intersections,
+    /// stopping as soon as `fitness_of(floor of the length, floor of J3)` reaches `bound`.
+    fn chain_terms(
+        &self,
+        x: &[f64],
+        count_hits: bool,
+        polyline_m: f64,
+        bound: f64,
+        fitness_of: impl Fn(f64, f64) -> f64,
+    ) -> Chain {
         let n = self.waypoint_count;
+        let mut legs = [None; LEG_CACHE];
         // Each pose's unit heading is computed once, for the two legs that share it.
-        let mut pose = DirectedPose::new(self.start);
+        let mut pose = self.chain_pose(x, 0);
         let mut length_m = 0.0;
+        let mut chords_m = 0.0;
+        for i in 1..=n + 1 {
+            let next = self.chain_pose(x, i);
+            let Ok(leg) = DubinsPath::shortest_directed(&pose, &next, self.r_max_m) else {
+                return Chain::Unbuildable;
+            };
+            pose = next;
+            length_m += leg.length_m();
+            chords_m += self
+                .point(x, i - 1)
+                .distance_squared(self.point(x, i))
+                .sqrt();
+            let floor_m = length_m + self.chain_floor_m(polyline_m, polyline_m - chords_m);
+            if fitness_of(floor_m, 0.0) >= bound {
+                return Chain::AtLeast {
+                    length_m: floor_m,
+                    j3: 0.0,
+                };
+            }
+            if let Some(slot) = legs.get_mut(i - 1) {
+                *slot = Some(leg);
+            }
+        }
+        if !count_hits {
+            return Chain::Done {
+                length_m,
+                hits: None,
+            };
+        }
+        if fitness_of(length_m, 0.0) >= bound {
+            return Chain::AtLeast { length_m, j3: 0.0 };
+        }
+        // The hits, the costly part, once the length is known to leave room for them.
         let mut hits = 0usize;
         for i in 1..=n + 1 {
-            let next = DirectedPose::new(if i == n + 1 {
-                self.goal
-            } else {
-                let p = self.point(x, i);
-                let ahead = self.point(x, i + 1);
-                Pose2::at(p, (ahead.y - p.y).atan2(ahead.x - p.x))
-            });
-            let leg = DubinsPath::shortest_directed(&pose, &next, self.r_max_m).ok()?;
-            length_m += leg.length_m();
-            if count_hits {
-                for prim in leg.primitives_iter() {
-                    hits += self.field.count_intersecting(&prim);
+            let leg = match legs.get(i - 1) {
+                Some(&Some(leg)) => leg,
+                _ => {
+                    let (from, to) = (self.chain_pose(x, i - 1), self.chain_pose(x, i));
+                    match DubinsPath::shortest_directed(&from, &to, self.r_max_m) {
+                        Ok(leg) => leg,
+                        Err(_) => return Chain::Unbuildable,
+                    }
+                }
+            };
+            for prim in leg.primitives_iter() {
+                hits += self.field.count_intersecting(&prim);
+            }
+            if hits > 0 {
+                let j3 = self.penalty_delta * hits as f64;
+                if fitness_of(length_m, j3) >= bound {
+                    return Chain::AtLeast { length_m, j3 };
                 }
             }
-            pose = next;
         }
-        Some((length_m, count_hits.then_some(hits)))
+        Chain::Done {
+            length_m,
+            hits: Some(hits),
+        }
+    }
+
+    /// The pose of the chain at path point `i`: the start, the goal, or a middle waypoint
+    /// heading at the next point (the paper's rule, [`sead_dubins::PointAtNext`]).
+    #[inline]
+    fn chain_pose(&self, x: &[f64], i: usize) -> DirectedPose {
+        if i == 0 {
+            DirectedPose::new(self.start)
+        } else if i > self.waypoint_count {
+            DirectedPose::new(self.goal)
+        } else {
+            let p = self.point(x, i);
+            let ahead = self.point(x, i + 1);
+            DirectedPose::new(Pose2::at(p, (ahead.y - p.y).atan2(ahead.x - p.x)))
+        }
     }
 
     /// A uniform point of the search box.
@@ -309,6 +468,13 @@ impl Problem for WaypointProblem<'_> {
 
     fn cost(&self, x: &[f64]) -> f64 {
         self.terms(x).fitness
+    }
+
+    /// Stops as soon as a floor of the fitness reaches `bound`: after the waypoint hits
+    /// (the length is at least the polyline's), after any segment hit, after any Dubins
+    /// leg (each later leg is at least its chord) or after any chain hit.
+    fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
+        self.terms_below(x, bound).fitness
     }
 
     /// The initialisation rule (paper Sec. 4.3.1 (ii)), with bounded work.

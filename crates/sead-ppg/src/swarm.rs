@@ -399,6 +399,10 @@ impl Problem for Seeded<'_, '_> {
         self.inner.cost(x)
     }
 
+    fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
+        self.inner.cost_below(x, bound)
+    }
+
     fn feasible_individual(&self, rng: &mut SwarmRng, out: &mut [f64]) -> bool {
         if out.len() == self.seed.len() && !self.handed_out.swap(true, Ordering::Relaxed) {
             out.copy_from_slice(&self.seed);

@@ -22,6 +22,13 @@
 //! moves are drawn (one thread, bat order), the batch is evaluated in parallel, then the
 //! acceptances are applied in bat order; `x_*` is the best point at the start of the
 //! iteration.
+//!
+//! The acceptance draw of Eq. (6) is made with the move, before the evaluation: a candidate
+//! whose draw is not below its bat's loudness is never accepted, and its cost matters only
+//! if it beats the best point, so the batch is evaluated with
+//! [`Evaluator::evaluate_batch_below`] (a problem may stop early on such a candidate, see
+//! [`Problem::cost_below`]). Every decision and every result is the same as with exact
+//! costs.
 
 use rand::Rng;
 
@@ -287,6 +294,8 @@ pub struct BatState {
     candidate: Vec<f64>,
     candidate_cost: Vec<f64>,
     accept_draw: Vec<f64>,
+    /// Per candidate, the cost below which its exact value matters (see `step`).
+    needed: Vec<f64>,
     loudness: Vec<f64>,
     pulse_rate: Vec<f64>,
     best: Vec<f64>,
@@ -320,6 +329,7 @@ impl BatCore {
             cost,
             candidate_cost: vec![0.0; n],
             accept_draw: vec![0.0; n],
+            needed: vec![0.0; n],
             loudness: vec![self.loudness_initial; n],
             pulse_rate: vec![self.pulse_rate_initial; n],
             best: eval.best_x().to_vec(),
@@ -384,8 +394,16 @@ impl BatCore {
                 }
             }
             s.accept_draw[i] = rng.random();
+            // A candidate is accepted only when its draw is below the bat's loudness and
+            // it beats the bat's cost; one whose draw is not needs its cost only to see
+            // whether it becomes the best point, which the evaluator takes care of.
+            s.needed[i] = if s.accept_draw[i] < s.loudness[i] {
+                s.cost[i]
+            } else {
+                f64::NEG_INFINITY
+            };
         }
-        eval.evaluate_batch(&s.candidate, &mut s.candidate_cost)?;
+        eval.evaluate_batch_below(&s.candidate, &s.needed, &mut s.candidate_cost)?;
         let t = progress.iteration as f64;
         let floor = self.improved.as_ref().map_or(0.0, |imp| imp.loudness_min);
         for i in 0..n {

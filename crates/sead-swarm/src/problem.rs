@@ -26,6 +26,43 @@ pub trait Problem: Sync {
     /// becomes a best point unless nothing else was seen. NaN aborts the run with
     /// [`SwarmError::NanCost`].
     fn cost(&self, x: &[f64]) -> f64;
+    /// The cost of `x` for a caller that only needs it when it is below `bound`: exactly
+    /// `cost(x)` (bit for bit) when `cost(x) < bound`, and otherwise any value `>= bound`
+    /// (for instance a lower bound of the cost that already reaches `bound`), so that a
+    /// problem can stop computing as soon as it knows the cost is not below `bound`.
+    ///
+    /// The default computes `cost(x)`. An implementation must keep both promises for
+    /// every `bound` (`-inf`, `+inf` and ties included); where `cost(x)` would be NaN it
+    /// may return a value `>= bound` instead (an early stop may never reach the NaN).
+    /// [`Evaluator::evaluate_batch_below`](crate::Evaluator::evaluate_batch_below) is its
+    /// caller.
+    ///
+    /// ```
+    /// use sead_swarm::Problem;
+    /// struct SumOfSquares([[f64; 2]; 3]);
+    /// impl Problem for SumOfSquares {
+    ///     fn bounds(&self) -> &[[f64; 2]] { &self.0 }
+    ///     fn cost(&self, x: &[f64]) -> f64 { x.iter().map(|v| v * v).sum() }
+    ///     fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
+    ///         // The partial sums only grow: stop once one reaches the bound.
+    ///         let mut sum = 0.0;
+    ///         for v in x {
+    ///             sum += v * v;
+    ///             if sum >= bound {
+    ///                 return sum;
+    ///             }
+    ///         }
+    ///         sum
+    ///     }
+    /// }
+    /// let p = SumOfSquares([[-2.0, 2.0]; 3]);
+    /// assert_eq!(p.cost_below(&[1.0, 1.0, 1.0], 5.0), 3.0);
+    /// assert!(p.cost_below(&[2.0, 2.0, 2.0], 5.0) >= 5.0);
+    /// ```
+    fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
+        let _ = bound;
+        self.cost(x)
+    }
     /// Population initialisation hook (paper Sec. 4.3.1(ii)): write a feasible individual
     /// into `out` and return `true`, or return `false` when none can be supplied.
     ///

@@ -356,6 +356,46 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
         positions: &[f64],
         costs: &mut [f64],
     ) -> Result<(), SwarmError> {
+        self.evaluate_rows(positions, None, costs)
+    }
+
+    /// As [`Evaluator::evaluate_batch`] for a method that needs the cost of point `i` only
+    /// when it is below `needed[i]` (`-inf`: not at all, `+inf`: always): point `i` is
+    /// evaluated with [`Problem::cost_below`] at the larger of `needed[i]` and the best
+    /// cost before the batch. So the best point, the evaluation count and every comparison
+    /// `costs[i] < b` with `b <= needed[i]` come out exactly as with
+    /// [`Evaluator::evaluate_batch`], while `costs[i]` may hold a value `>= needed[i]`
+    /// instead of a cost that is not below it. A problem that does not implement
+    /// [`Problem::cost_below`] gets every cost exactly.
+    ///
+    /// # Errors
+    /// As [`Evaluator::evaluate_batch`] (a NaN cost is reported when the problem computes
+    /// it; see [`Problem::cost_below`]); [`SwarmError::DimensionMismatch`] also when
+    /// `needed.len() != costs.len()`.
+    pub fn evaluate_batch_below(
+        &mut self,
+        positions: &[f64],
+        needed: &[f64],
+        costs: &mut [f64],
+    ) -> Result<(), SwarmError> {
+        if needed.len() != costs.len() {
+            return Err(SwarmError::DimensionMismatch {
+                what: "needed",
+                expected: costs.len(),
+                got: needed.len(),
+            });
+        }
+        self.evaluate_rows(positions, Some(needed), costs)
+    }
+
+    /// The batch evaluation behind [`Evaluator::evaluate_batch`] (`needed = None`: exact
+    /// costs) and [`Evaluator::evaluate_batch_below`].
+    fn evaluate_rows(
+        &mut self,
+        positions: &[f64],
+        needed: Option<&[f64]>,
+        costs: &mut [f64],
+    ) -> Result<(), SwarmError> {
         let dim = self.dim();
         if positions.len() != costs.len() * dim {
             return Err(SwarmError::DimensionMismatch {
@@ -372,13 +412,23 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
         dead.fill(f64::INFINITY);
         let points = &positions[..n * dim];
         let problem = self.problem;
+        // A cost below the best before the batch may become the new best: it is needed
+        // exactly whatever the method asks for.
+        let best_before = self.best_cost;
+        let cost_of = |i: usize, x: &[f64]| match needed {
+            None => problem.cost(x),
+            Some(needed) => problem.cost_below(x, needed[i].max(best_before)),
+        };
+        let sequential = |live: &mut [f64]| {
+            for (i, (c, x)) in live.iter_mut().zip(points.chunks_exact(dim)).enumerate() {
+                *c = cost_of(i, x);
+            }
+        };
         let min_len = match self.min_task_len {
             Some(m) => m,
             None if n >= 2 => {
                 let t0 = Instant::now();
-                for (c, x) in live.iter_mut().zip(points.chunks_exact(dim)) {
-                    *c = problem.cost(x);
-                }
+                sequential(live);
                 let per_eval_s = t0.elapsed().as_secs_f64() / n as f64;
                 let m = if per_eval_s > 0.0 {
                     (AUTO_TASK_WORK_S / per_eval_s).ceil().clamp(1.0, 1e9) as usize
@@ -391,14 +441,13 @@ impl<'a, P: Problem + ?Sized> Evaluator<'a, P> {
             None => usize::MAX,
         };
         if min_len >= n || rayon::current_num_threads() <= 1 {
-            for (c, x) in live.iter_mut().zip(points.chunks_exact(dim)) {
-                *c = problem.cost(x);
-            }
+            sequential(live);
         } else {
             live.par_iter_mut()
                 .zip(points.par_chunks_exact(dim))
+                .enumerate()
                 .with_min_len(min_len)
-                .for_each(|(c, x)| *c = problem.cost(x));
+                .for_each(|(i, (c, x))| *c = cost_of(i, x));
         }
         self.absorb(points, live)
     }

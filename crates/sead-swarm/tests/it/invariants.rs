@@ -347,3 +347,58 @@ fn deadline_stops_with_the_best_so_far_and_never_changes_a_result() {
     assert_eq!(Deadline::earliest(Some(later), Some(near)), Some(near));
     assert_eq!(Deadline::earliest(None, Some(later)), Some(later));
 }
+
+/// A problem whose [`Problem::cost_below`] answers every cost that is not below the bound
+/// with an adversarial value at or above it (the bound itself, the next float, or `+inf`),
+/// and counts how often it did.
+struct Bounded {
+    inner: sead_swarm::functions::TestProblem,
+    not_exact: AtomicU64,
+}
+
+impl Problem for Bounded {
+    fn bounds(&self) -> &[[f64; 2]] {
+        self.inner.bounds()
+    }
+    fn cost(&self, x: &[f64]) -> f64 {
+        self.inner.cost(x)
+    }
+    fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
+        let c = self.inner.cost(x);
+        if c < bound {
+            return c;
+        }
+        self.not_exact.fetch_add(1, Ordering::Relaxed);
+        match x[0].to_bits() % 3 {
+            0 => bound,
+            1 if bound.is_finite() => f64::from_bits(bound.to_bits() + 1).max(bound),
+            _ => f64::INFINITY,
+        }
+    }
+}
+
+#[test]
+fn bounded_evaluations_change_no_result_of_any_method() {
+    let stop = StopRules::iterations(40);
+    for method in AnyMethod::all(20) {
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let exact = TestFunction::Rastrigin.problem(4).unwrap();
+            let bounded = Bounded {
+                inner: TestFunction::Rastrigin.problem(4).unwrap(),
+                not_exact: AtomicU64::new(0),
+            };
+            let a = pool.install(|| method.run(&exact, &stop, &mut rng_from_seed(7)));
+            let b = pool.install(|| method.run(&bounded, &stop, &mut rng_from_seed(7)));
+            assert_eq!(a.unwrap(), b.unwrap(), "{} on {threads}", method.name());
+            let not_exact = bounded.not_exact.load(Ordering::Relaxed);
+            // The Bat variants ask for bounded costs, and most of them are not needed.
+            if method.name().contains("Bat") {
+                assert!(not_exact > 100, "{}: {not_exact}", method.name());
+            }
+        }
+    }
+}
