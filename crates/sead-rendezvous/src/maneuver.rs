@@ -66,7 +66,8 @@ impl Lengthened {
 /// Settings of the detour search (paper Sec. 5.2.3, Eqs. 26-33).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DetourParams {
-    /// Candidates (B1, B2, simplex start) tried before giving up.
+    /// Candidates (B1, B2, simplex start) of each kind tried before giving up: this many
+    /// bumps of the paper's size, then as many low bumps and weaves (twice this in all).
     pub max_tries: u32,
     /// Nelder-Mead convergence threshold epsilon on the spread of Eq. (26) costs, square
     /// metres (paper: 0.001).
@@ -250,6 +251,20 @@ struct DetourCandidate {
     residual_m: f64,
 }
 
+/// How a detour candidate's section and simplex start are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CandidateKind {
+    /// The paper's reading: a section of 2-4 times (dD + 2 r) and B beside its middle at
+    /// 0.6-1.4 times the height of the isosceles triangle of the wanted length, the path's
+    /// heading kept (a bump to one side).
+    Bump,
+    /// Tried once the bumps have all failed, for paths that skim threats on both sides: any
+    /// section from about `1.5 dD + 3 r` to the whole path, and either a low bump (0.15-0.6
+    /// times the triangle's height) or B on the path itself with its heading turned by
+    /// 0.3-1.2 rad (a weave that swings to both sides by less than a bump's height).
+    Low,
+}
+
 /// The detour search of one candidate section: Nelder-Mead on Eq. (26), then a 1-D
 /// polish. Returns the pose and the final residual (added - wanted), metres.
 fn solve_section<R: Rng + ?Sized>(
@@ -257,14 +272,20 @@ fn solve_section<R: Rng + ?Sized>(
     extra_m: f64,
     radius_m: f64,
     params: &DetourParams,
+    kind: CandidateKind,
     rng: &mut R,
 ) -> Result<Option<DetourCandidate>, RendezvousError> {
     let total = path.length_m();
     // Section length: long enough for the bump to fit comfortably (paper Sec. 5.3: the
     // Dubins length between B1 and B2 "far greater" than the detour distance), at most the
     // whole path.
-    let lo = total.min(2.0 * extra_m + 4.0 * radius_m);
-    let hi = total.min((4.0 * extra_m + 8.0 * radius_m).max(lo));
+    let (lo, hi) = match kind {
+        CandidateKind::Bump => {
+            let lo = total.min(2.0 * extra_m + 4.0 * radius_m);
+            (lo, total.min((4.0 * extra_m + 8.0 * radius_m).max(lo)))
+        }
+        CandidateKind::Low => (total.min(1.5 * extra_m + 3.0 * radius_m), total),
+    };
     let section_m = lo + (hi - lo) * rng.random::<f64>();
     let b1_m = (total - section_m) * rng.random::<f64>();
     let b2_m = (b1_m + section_m).min(total);
@@ -279,9 +300,18 @@ fn solve_section<R: Rng + ?Sized>(
     let half = 0.5 * section_m;
     let height = ((0.5 * target_m).powi(2) - half * half).max(0.0).sqrt();
     let side = if rng.random_bool(0.5) { 1.0 } else { -1.0 };
-    let scale = 0.6 + 0.8 * rng.random::<f64>();
-    let start = mid.position + mid.direction().perp() * (side * scale * height.max(radius_m * 0.1));
-    let x0 = [start.x, start.y, mid.heading_rad];
+    let (scale, turn_rad) = match kind {
+        CandidateKind::Bump => (0.6 + 0.8 * rng.random::<f64>(), 0.0),
+        CandidateKind::Low if rng.random_bool(0.5) => (0.15 + 0.45 * rng.random::<f64>(), 0.0),
+        CandidateKind::Low => (0.0, side * (0.3 + 0.9 * rng.random::<f64>())),
+    };
+    let offset_m = if scale > 0.0 {
+        side * scale * height.max(radius_m * 0.1)
+    } else {
+        0.0
+    };
+    let start = mid.position + mid.direction().perp() * offset_m;
+    let x0 = [start.x, start.y, mid.heading_rad + turn_rad];
     let step_m = (0.25 * height).max(0.05 * section_m).max(1.0);
     let steps = [step_m, step_m, 0.4];
 
@@ -384,12 +414,16 @@ fn polish(
 /// this equals dub(B1, B2), its sub-paths being shortest too); using it makes the whole
 /// path exactly `extra_m` longer even when the section spans several chain legs.
 /// The new pieces are checked exactly against `field` (the paper's Step 8 checks points);
-/// a blocked or imprecise candidate is replaced by a new section and simplex start.
+/// a blocked or imprecise candidate is replaced by a new section and simplex start:
+/// `params.max_tries` bumps of the paper's size beside the section's middle, then (beyond
+/// the paper, for paths that skim threats on both sides) as many candidates over any
+/// section from about `1.5 extra_m + 3 radius_m` to the whole path whose simplex starts at a
+/// low bump or on the path with B's heading turned (a weave to both sides).
 ///
 /// # Errors
 /// [`RendezvousError::BadLength`], [`RendezvousError::InvalidParameter`],
-/// [`RendezvousError::NoDetour`] (with an empty `uav_id`) when `params.max_tries` candidates
-/// fail, and the simplex's own errors.
+/// [`RendezvousError::NoDetour`] (with an empty `uav_id`) when all `2 params.max_tries`
+/// candidates fail, and the simplex's own errors.
 pub fn insert_detour<R: Rng + ?Sized>(
     path: &FlightPath,
     extra_m: f64,
@@ -404,8 +438,13 @@ pub fn insert_detour<R: Rng + ?Sized>(
     let total = path.length_m();
     let mut blocked = 0;
     let mut best_residual_m = f64::INFINITY;
-    for tries in 1..=params.max_tries {
-        let Some(c) = solve_section(path, extra_m, radius_m, params, rng)? else {
+    // The paper's bumps first (so a detour they find is the same as before the low
+    // candidates existed), then as many low bumps and weaves.
+    let kinds = std::iter::repeat_n(CandidateKind::Bump, params.max_tries as usize).chain(
+        std::iter::repeat_n(CandidateKind::Low, params.max_tries as usize),
+    );
+    for (tries, kind) in (1..).zip(kinds) {
+        let Some(c) = solve_section(path, extra_m, radius_m, params, kind, rng)? else {
             continue;
         };
         best_residual_m = best_residual_m.min(c.residual_m.abs());
@@ -451,7 +490,7 @@ pub fn insert_detour<R: Rng + ?Sized>(
     Err(RendezvousError::NoDetour {
         uav_id: String::new(),
         extra_m,
-        tries: params.max_tries,
+        tries: params.max_tries.saturating_mul(2),
         blocked,
         best_residual_m,
     })

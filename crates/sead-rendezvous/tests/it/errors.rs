@@ -178,8 +178,9 @@ fn no_detour_names_the_uav_and_counts_blocked_candidates() {
         } => {
             assert_eq!(uav_id, "U1");
             assert!((extra_m - 1340.0).abs() < 1e-6);
-            assert_eq!(tries, 4);
-            assert_eq!(blocked, 4);
+            // 4 bumps of the paper's size, then 4 low bumps or weaves.
+            assert_eq!(tries, 8);
+            assert!((4..=8).contains(&blocked), "{blocked}");
         }
         other => panic!("unexpected {other:?}"),
     }

@@ -34,7 +34,6 @@ mod verify;
 
 use std::collections::BTreeMap;
 
-use sead_geom::ThreatField;
 use sead_ppg::{FlyableError, PathObjective, PlanStatus, PlannerKind, PpgError};
 use sead_rendezvous::{
     ArrivalMode, Leg, RendezvousError, RendezvousParams, Schedule, SwarmRng, arrive_at,
@@ -466,21 +465,6 @@ fn coordinate_arrival(
     if legs.is_empty() {
         return Ok((empty, kept));
     }
-    // Maneuvers are checked against the field of the UAV with the largest safety radius: one
-    // field serves the whole team, and a larger margin is only more conservative.
-    let widest = scenario
-        .uavs()
-        .iter()
-        .reduce(|a, b| {
-            if b.safety_radius_m > a.safety_radius_m {
-                b
-            } else {
-                a
-            }
-        })
-        .map(ValidUav::threat_field);
-    let no_threats = ThreatField::new(Vec::new());
-    let rendezvous_field = widest.unwrap_or(&no_threats);
     let mut rng = derive_rng(scenario.planner().seed, scenario.uavs().len() as u64);
     let params = RendezvousParams::default();
     let mode = arrival_of_planned(scenario.arrival(), &legs);
@@ -492,7 +476,14 @@ fn coordinate_arrival(
     let mut uavs = Vec::with_capacity(legs.len());
     let mut paths = Vec::with_capacity(legs.len());
     for (((leg, &t), mut uav_rng), path) in legs.iter().zip(&targets).zip(streams).zip(kept) {
-        match arrive_at(leg, t, rendezvous_field, &params, &mut uav_rng) {
+        // A UAV's maneuvers are checked against its own field (its threats inflated by its
+        // own safety radius), as its path was planned and is verified: checking them against
+        // the widest margin of the team blocked every loop and detour near a threat the
+        // UAV's path skims (a study scenario failed with 64 of 64 detours "blocked").
+        let Some(field) = scenario.uav(leg.uav_id()).map(ValidUav::threat_field) else {
+            continue;
+        };
+        match arrive_at(leg, t, field, &params, &mut uav_rng) {
             Ok(s) => {
                 uavs.push(s);
                 paths.push(path);

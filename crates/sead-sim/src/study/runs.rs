@@ -5,6 +5,7 @@
 //! identifies it; the list's SHA-256 ([`RunList::sha256`]) ties every shard's records to the
 //! same study.
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -12,10 +13,11 @@ use sead_ppg::{PathObjective, PlannerKind};
 use serde::{Deserialize, Serialize};
 
 use super::{StudyError, family_of, sha256_hex};
-use crate::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission};
+use crate::feasibility::check_feasibility;
+use crate::pipeline::{MissionPlan, PipelineError, PipelineOptions, plan_mission_excluding};
 use crate::report::scenario_sha256;
 use crate::run::Overrides;
-use crate::scenario::{Scenario, load_file};
+use crate::scenario::{Scenario, ValidScenario, load_file};
 
 /// One scenario of a study.
 #[derive(Clone, Debug)]
@@ -232,11 +234,18 @@ fn is_scenario_file(path: &Path) -> bool {
 pub enum RunStatus {
     /// Planned, coordinated and verified.
     Planned,
+    /// The feasibility checks before planning proved a UAV cannot be planned (an unreachable
+    /// rendezvous point, a boxed-in pose): a correct answer, not a failure. A run with
+    /// another failure besides has that failure's status.
+    Infeasible,
     /// A planner found no threat-free flyable path for some UAV.
     NoPath,
     /// The paths were planned but the rendezvous could not be coordinated.
     RendezvousFailed,
-    /// Planned and coordinated, but an independent check failed.
+    /// Planned, coordinated and every path verified, but two UAVs come closer than the
+    /// separation and no speed profile separates them.
+    NotSeparated,
+    /// Planned and coordinated, but an independent check of a path failed.
     VerificationFailed,
     /// Anything else (planner settings rejected, ...); the record's message says what.
     Error,
@@ -244,10 +253,12 @@ pub enum RunStatus {
 
 impl RunStatus {
     /// Every status, in table order.
-    pub const ALL: [RunStatus; 5] = [
+    pub const ALL: [RunStatus; 7] = [
         RunStatus::Planned,
+        RunStatus::Infeasible,
         RunStatus::NoPath,
         RunStatus::RendezvousFailed,
+        RunStatus::NotSeparated,
         RunStatus::VerificationFailed,
         RunStatus::Error,
     ];
@@ -256,8 +267,10 @@ impl RunStatus {
     pub fn name(self) -> &'static str {
         match self {
             RunStatus::Planned => "planned",
+            RunStatus::Infeasible => "infeasible",
             RunStatus::NoPath => "no_path",
             RunStatus::RendezvousFailed => "rendezvous_failed",
+            RunStatus::NotSeparated => "not_separated",
             RunStatus::VerificationFailed => "verification_failed",
             RunStatus::Error => "error",
         }
@@ -328,7 +341,8 @@ fn finite(v: f64) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-/// Runs `spec` of `list` through the mission pipeline and records it.
+/// Runs `spec` of `list` through the feasibility checks and the mission pipeline, as `sead
+/// plan` does, and records it.
 pub fn execute_run(list: &RunList, spec: RunSpec) -> RunRecord {
     let started = Instant::now();
     let study = &list.scenarios[spec.scenario];
@@ -371,16 +385,50 @@ pub fn execute_run(list: &RunList, spec: RunSpec) -> RunRecord {
                 "the scenario with the study's settings is invalid: {e}"
             ))
         }
-        Ok(valid) => match plan_mission(&valid, &options) {
-            Ok(plan) => fill_planned(&mut record, &plan),
-            Err(e) => {
-                record.status = status_of(&e);
-                record.message = Some(error_chain(&e));
+        Ok(valid) => match feasibility_exclusions(&valid) {
+            Err(findings) => {
+                record.status = RunStatus::Infeasible;
+                record.message = Some(findings);
             }
+            Ok(excluded) => match plan_mission_excluding(&valid, &options, &excluded, &|_| {}) {
+                Ok(plan) => fill_planned(&mut record, &plan),
+                Err(e) => {
+                    record.status = status_of(&e);
+                    record.message = Some(error_chain(&e));
+                }
+            },
         },
     }
     record.wall_time_s = started.elapsed().as_secs_f64();
     record
+}
+
+/// The feasibility checks before planning, as `sead plan` runs them: the UAVs a finding
+/// excludes (UAV id -> the findings in words), or `Err` with every error finding when one is
+/// about the whole fleet or every UAV is excluded (nothing is planned).
+fn feasibility_exclusions(valid: &ValidScenario) -> Result<BTreeMap<String, String>, String> {
+    let feasibility = check_feasibility(valid);
+    let mut excluded: BTreeMap<String, String> = BTreeMap::new();
+    let mut fleet_wide = false;
+    for finding in feasibility.errors() {
+        let words = finding.text(valid);
+        let words = words.strip_prefix("error: ").unwrap_or(&words).to_owned();
+        match finding.uav_id() {
+            Some(uav_id) => {
+                let entry = excluded.entry(uav_id.to_owned()).or_default();
+                if !entry.is_empty() {
+                    entry.push_str("; ");
+                }
+                entry.push_str(&words);
+            }
+            None => fleet_wide = true,
+        }
+    }
+    if fleet_wide || excluded.len() == valid.uavs().len() {
+        let errors: Vec<String> = feasibility.errors().map(|f| f.text(valid)).collect();
+        return Err(errors.join("; "));
+    }
+    Ok(excluded)
 }
 
 fn fill_planned(record: &mut RunRecord, plan: &MissionPlan) {
@@ -410,9 +458,15 @@ fn fill_planned(record: &mut RunRecord, plan: &MissionPlan) {
         .as_ref()
         .and_then(|c| finite(c.0));
     record.evaluations = plan.paths.iter().map(|p| p.stats.evaluations).sum();
-    if let Some(first) = plan.failures.first() {
-        // Partial result: the other UAVs were planned; the run is a failure of the first.
-        record.status = status_of(&first.error);
+    if !plan.failures.is_empty() {
+        // Partial result: the other UAVs were planned. The run fails with its first failure
+        // that is not a feasibility finding; with only those it is infeasible.
+        record.status = plan
+            .failures
+            .iter()
+            .map(|f| status_of(&f.error))
+            .find(|&s| s != RunStatus::Infeasible)
+            .unwrap_or(RunStatus::Infeasible);
         let failed: Vec<String> = plan
             .failures
             .iter()
@@ -421,6 +475,15 @@ fn fill_planned(record: &mut RunRecord, plan: &MissionPlan) {
         record.message = Some(failed.join("; "));
     } else if plan.verified() {
         record.status = RunStatus::Planned;
+    } else if plan.paths_verified() {
+        record.status = RunStatus::NotSeparated;
+        let pairs: Vec<String> = plan
+            .separation
+            .unresolved
+            .iter()
+            .map(|e| error_chain(e))
+            .collect();
+        record.message = Some(pairs.join("; "));
     } else {
         record.status = RunStatus::VerificationFailed;
         let failed: Vec<&str> = plan
@@ -456,10 +519,19 @@ fn status_of(e: &PipelineError) -> RunStatus {
         | PipelineError::SmoothedPathEntersThreat { .. }
         | PipelineError::Path { .. } => RunStatus::NoPath,
         PipelineError::Rendezvous(_) => RunStatus::RendezvousFailed,
-        // Every UAV failed: the run's status is the first UAV's.
+        PipelineError::Infeasible { .. } => RunStatus::Infeasible,
+        PipelineError::NotSeparated { .. } => RunStatus::NotSeparated,
+        // Every UAV failed: the run's status is the first UAV's that is not a feasibility
+        // finding, or infeasible.
         PipelineError::NoUavPlanned { failures } => failures
-            .first()
-            .map_or(RunStatus::Error, |f| status_of(&f.error)),
+            .iter()
+            .map(|f| status_of(&f.error))
+            .find(|&s| s != RunStatus::Infeasible)
+            .unwrap_or(if failures.is_empty() {
+                RunStatus::Error
+            } else {
+                RunStatus::Infeasible
+            }),
         _ => RunStatus::Error,
     }
 }

@@ -101,6 +101,11 @@ pub struct Row {
     pub success_rate: f64,
     /// The 95 % Wilson interval of the success rate.
     pub success_ci95: [f64; 2],
+    /// Runs whose scenario the feasibility checks did not reject (every status but
+    /// `infeasible`, a correct answer rather than a failure).
+    pub feasible_runs: usize,
+    /// Planned runs / feasible runs (0 without feasible runs).
+    pub feasible_success_rate: f64,
     /// Total flown length of the planned runs, kilometres.
     pub total_length_km: Option<Stats>,
     /// Arrival spread of the planned runs, seconds.
@@ -129,6 +134,10 @@ impl Row {
             .map(|m| m / 1e3)
             .collect();
         let spreads: Vec<f64> = planned.iter().filter_map(|r| r.arrival_spread_s).collect();
+        let feasible_runs = records
+            .iter()
+            .filter(|r| r.status != RunStatus::Infeasible)
+            .count();
         Self {
             family: family.to_owned(),
             planner: planner.to_owned(),
@@ -140,6 +149,12 @@ impl Row {
                 planned.len() as f64 / records.len() as f64
             },
             success_ci95: wilson_interval(planned.len(), records.len()),
+            feasible_runs,
+            feasible_success_rate: if feasible_runs == 0 {
+                0.0
+            } else {
+                planned.len() as f64 / feasible_runs as f64
+            },
             total_length_km: Stats::of(&lengths),
             arrival_spread_s: Stats::of(&spreads),
             min_threat_clearance_m: planned
@@ -299,10 +314,14 @@ pub fn markdown(tables: &StudyTables) -> String {
     let statuses: Vec<&str> = RunStatus::ALL.iter().map(|s| s.name()).collect();
     let _ = writeln!(
         md,
-        "| family | planner | runs | {} | success | 95 % CI |",
+        "| family | planner | runs | {} | success | 95 % CI | planned / feasible |",
         statuses.join(" | ")
     );
-    let _ = writeln!(md, "|---|---|---|{}---|---|", "---|".repeat(statuses.len()));
+    let _ = writeln!(
+        md,
+        "|---|---|---|{}---|---|---|",
+        "---|".repeat(statuses.len())
+    );
     for r in &rows {
         let counts: Vec<String> = statuses
             .iter()
@@ -310,14 +329,15 @@ pub fn markdown(tables: &StudyTables) -> String {
             .collect();
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} | {:.1} % | {:.1} - {:.1} % |",
+            "| {} | {} | {} | {} | {:.1} % | {:.1} - {:.1} % | {:.1} % |",
             r.family,
             r.planner,
             r.runs,
             counts.join(" | "),
             100.0 * r.success_rate,
             100.0 * r.success_ci95[0],
-            100.0 * r.success_ci95[1]
+            100.0 * r.success_ci95[1],
+            100.0 * r.feasible_success_rate
         );
     }
     let header = "| family | planner | n | mean | std | min | q1 | median | q3 | max |\n|---|---|---|---|---|---|---|---|---|---|";

@@ -255,3 +255,25 @@ fn a_shard_killed_mid_run_resumes_without_duplicates_and_merges_cleanly() {
     let reference = merge_dir(&reference, None).unwrap();
     assert_eq!(untimed(&merged.records), untimed(&reference.records));
 }
+
+/// Every scenario of `fixtures/study/` (generated study scenarios that once failed, with the
+/// failing run's seed as `planner.seed`) plans and verifies, every UAV: each fixture's
+/// description says what used to fail.
+#[test]
+fn study_fixtures_that_once_failed_plan_and_verify() {
+    use sead_sim::pipeline::{PipelineOptions, plan_mission};
+    let dir = crate::fixtures_dir().join("study");
+    let scenarios = load_scenarios(&[dir]).unwrap();
+    assert!(!scenarios.is_empty());
+    for s in &scenarios {
+        let valid = s.scenario.validate().unwrap();
+        let plan = plan_mission(&valid, &PipelineOptions::default()).unwrap();
+        let failed: Vec<String> = plan
+            .failures
+            .iter()
+            .map(|f| format!("{}: {}", f.uav_id, f.error))
+            .collect();
+        assert!(failed.is_empty(), "{}: {failed:?}", s.id);
+        assert!(plan.verified(), "{} is not verified", s.id);
+    }
+}
