@@ -149,68 +149,73 @@ impl fmt::Display for Summary<'_> {
             count(c.ellipses, "ellipse", "ellipses"),
             count(c.polygons, "polygon", "polygons"),
         )?;
-        let p = s.planner();
-        let mut planner = format!("planner: {}", p.method.name());
-        if p.method.is_swarm() {
-            let _ = write!(
-                planner,
-                ", {} waypoints, population {}, {} iterations",
-                p.waypoints, p.population, p.iterations
-            );
-        } else {
-            let _ = write!(
-                planner,
-                ", step {} m (max {} m), {} iterations, goal tolerance {} m",
-                p.rrt.step_m, p.rrt.max_step_m, p.rrt.iterations, p.rrt.goal_tolerance_m
-            );
-        }
-        let _ = write!(planner, ", seed {}", p.seed);
-        writeln!(f, "{planner}")?;
-        // Shown only with layer rules, so that other summaries read as before.
-        if !s.separation_layers().is_empty() {
-            let layers: Vec<String> = s
-                .separation_layers()
+        write_settings(f, s)
+    }
+}
+
+/// The planner, separation and arrival lines of [`Summary`].
+fn write_settings(f: &mut fmt::Formatter<'_>, s: &ValidScenario) -> fmt::Result {
+    let p = s.planner();
+    let mut planner = format!("planner: {}", p.method.name());
+    if p.method.is_swarm() {
+        let _ = write!(
+            planner,
+            ", {} waypoints, population {}, {} iterations",
+            p.waypoints, p.population, p.iterations
+        );
+    } else {
+        let _ = write!(
+            planner,
+            ", step {} m (max {} m), {} iterations, goal tolerance {} m",
+            p.rrt.step_m, p.rrt.max_step_m, p.rrt.iterations, p.rrt.goal_tolerance_m
+        );
+    }
+    let _ = write!(planner, ", seed {}", p.seed);
+    writeln!(f, "{planner}")?;
+    // Shown only with layer rules, so that other summaries read as before.
+    if !s.separation_layers().is_empty() {
+        let layers: Vec<String> = s
+            .separation_layers()
+            .iter()
+            .map(|l| {
+                format!(
+                    "{} m / {} m: {} m",
+                    l.altitudes_m[0], l.altitudes_m[1], l.separation_m
+                )
+            })
+            .collect();
+        writeln!(
+            f,
+            "separation: {} m; altitude layers {}",
+            s.separation_m(),
+            layers.join(", ")
+        )?;
+    }
+    match s.arrival() {
+        ArrivalMode::Simultaneous => writeln!(f, "arrival: simultaneous"),
+        ArrivalMode::Offsets { .. } => {
+            let offsets: Vec<String> = s
+                .uavs()
                 .iter()
-                .map(|l| {
-                    format!(
-                        "{} m / {} m: {} m",
-                        l.altitudes_m[0], l.altitudes_m[1], l.separation_m
-                    )
-                })
+                .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
                 .collect();
-            writeln!(
-                f,
-                "separation: {} m; altitude layers {}",
-                s.separation_m(),
-                layers.join(", ")
-            )?;
+            writeln!(f, "arrival: offsets {}", offsets.join(", "))
         }
-        match s.arrival() {
-            ArrivalMode::Simultaneous => writeln!(f, "arrival: simultaneous"),
-            ArrivalMode::Offsets { .. } => {
-                let offsets: Vec<String> = s
-                    .uavs()
-                    .iter()
-                    .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
-                    .collect();
-                writeln!(f, "arrival: offsets {}", offsets.join(", "))
-            }
-            ArrivalMode::TimeOnTarget { at_s, .. } => {
-                let offsets: Vec<String> = s
-                    .uavs()
-                    .iter()
-                    .filter(|u| u.arrival_offset_s != 0.0)
-                    .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
-                    .collect();
-                if offsets.is_empty() {
-                    writeln!(f, "arrival: time on target {at_s} s")
-                } else {
-                    writeln!(
-                        f,
-                        "arrival: time on target {at_s} s, offsets {}",
-                        offsets.join(", ")
-                    )
-                }
+        ArrivalMode::TimeOnTarget { at_s, .. } => {
+            let offsets: Vec<String> = s
+                .uavs()
+                .iter()
+                .filter(|u| u.arrival_offset_s != 0.0)
+                .map(|u| format!("{} +{} s", u.uav_id, u.arrival_offset_s))
+                .collect();
+            if offsets.is_empty() {
+                writeln!(f, "arrival: time on target {at_s} s")
+            } else {
+                writeln!(
+                    f,
+                    "arrival: time on target {at_s} s, offsets {}",
+                    offsets.join(", ")
+                )
             }
         }
     }

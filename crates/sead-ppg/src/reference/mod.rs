@@ -116,6 +116,7 @@ mod cull;
 mod planner;
 mod search;
 mod surrogate;
+mod tangent;
 #[cfg(test)]
 mod tests;
 
