@@ -215,8 +215,9 @@ impl fmt::Display for InfeasibleReason {
     }
 }
 
-/// Statistics of one plan (the columns of the paper's Table 3).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// Statistics of one plan (the columns of the paper's Table 3). The default is every
+/// count zero: no search ran.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct PlanStats {
     /// Length of the waypoint polyline, metres (0 when no path is returned).
     pub length_m: f64,
@@ -338,18 +339,4 @@ pub(crate) fn prepare<'a>(
         return Ok(Err(InfeasibleReason::GoalInThreat));
     }
     Ok(Ok(field))
-}
-
-/// Statistics with everything zero.
-pub(crate) fn empty_stats() -> PlanStats {
-    PlanStats {
-        length_m: 0.0,
-        nodes: 0,
-        tree_size: 0,
-        evaluations: 0,
-        iterations: 0,
-        elapsed: Duration::ZERO,
-        best_cost_history: Vec::new(),
-        stopped_by: None,
-    }
 }

@@ -13,7 +13,7 @@ use sead_swarm::{
 use serde::{Deserialize, Serialize};
 
 use crate::path::{chain_exposure_m, chain_intersects, free_space_connected, smooth};
-use crate::plan::{empty_stats, prepare};
+use crate::plan::{PlanStats, prepare};
 use crate::problem::{PAPER_PENALTY_DELTA, PathObjective, WaypointProblem};
 use crate::{
     InfeasibleReason, PlanOutcome, PlanRequest, PlanStatus, Planner, PpgError, ReferencePlanner,
@@ -218,8 +218,10 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
         let field = match prepare(req)? {
             Ok(field) => field,
             Err(reason) => {
-                let mut stats = empty_stats();
-                stats.elapsed = t0.elapsed();
+                let stats = PlanStats {
+                    elapsed: t0.elapsed(),
+                    ..PlanStats::default()
+                };
                 return Ok(PlanOutcome::infeasible(reason, stats));
             }
         };
@@ -290,9 +292,11 @@ impl<M: Method + Send + Sync> Planner for SwarmPlanner<M> {
                 best = Some(run);
             }
         }
-        let mut stats = empty_stats();
-        stats.evaluations = evaluations;
-        stats.iterations = iterations;
+        let mut stats = PlanStats {
+            evaluations,
+            iterations,
+            ..PlanStats::default()
+        };
         let Some(best) = best else {
             stats.elapsed = t0.elapsed();
             return Ok(PlanOutcome::infeasible(

@@ -6,7 +6,7 @@ use sead_geom::{Aabb, Point2};
 use sead_swarm::SwarmRng;
 
 use super::{ReferenceError, ReferenceOptions, ReferencePath, shortest_path};
-use crate::plan::{empty_stats, prepare};
+use crate::plan::{PlanStats, prepare};
 use crate::{InfeasibleReason, PlanOutcome, PlanRequest, Planner, PpgError};
 
 /// The reference planner behind the [`Planner`] trait: deterministic, the generator is not
@@ -93,7 +93,7 @@ impl Planner for ReferencePlanner {
     /// [`PpgError::InvalidParameter`] for bad options or a start or goal outside the area.
     fn plan(&self, req: &PlanRequest<'_>, _rng: &mut SwarmRng) -> Result<PlanOutcome, PpgError> {
         let t0 = Instant::now();
-        let mut stats = empty_stats();
+        let mut stats = PlanStats::default();
         if let Err(reason) = prepare(req)? {
             stats.elapsed = t0.elapsed();
             return Ok(PlanOutcome::infeasible(reason, stats));

@@ -32,7 +32,7 @@ use sead_geom::{Aabb, Point2, ThreatField};
 use sead_swarm::{Deadline, StopReason};
 use serde::{Deserialize, Serialize};
 
-use crate::plan::{empty_stats, prepare};
+use crate::plan::prepare;
 use crate::{PlanOutcome, PlanRequest, PlanStats, PpgError, SearchBox};
 
 pub use berrt::BiRrt;
@@ -172,12 +172,13 @@ impl Opening<'_> {
 
     /// Statistics with the edge checks so far and the time since `t0`.
     pub fn stats(&self, tree_size: usize, iterations: usize) -> PlanStats {
-        let mut s = empty_stats();
-        s.tree_size = tree_size;
-        s.evaluations = self.evaluations;
-        s.iterations = iterations;
-        s.elapsed = self.t0.elapsed();
-        s
+        PlanStats {
+            tree_size,
+            evaluations: self.evaluations,
+            iterations,
+            elapsed: self.t0.elapsed(),
+            ..PlanStats::default()
+        }
     }
 }
 
@@ -196,8 +197,10 @@ pub(super) fn open<'a>(
     let field = match prepare(req)? {
         Ok(f) => f,
         Err(reason) => {
-            let mut stats = empty_stats();
-            stats.elapsed = t0.elapsed();
+            let stats = PlanStats {
+                elapsed: t0.elapsed(),
+                ..PlanStats::default()
+            };
             return Ok(Err(PlanOutcome::infeasible(reason, stats)));
         }
     };

@@ -178,9 +178,11 @@ fn plan_uav(
         r_max_m,
     };
     if let Some(flyable) = rescue::direct(&request) {
-        let mut stats = no_search_stats();
-        stats.length_m = flyable.waypoints[0].distance(flyable.waypoints[1]);
-        stats.nodes = 2;
+        let stats = PlanStats {
+            length_m: flyable.waypoints[0].distance(flyable.waypoints[1]),
+            nodes: 2,
+            ..PlanStats::default()
+        };
         return Ok(finish("Direct".to_owned(), stats, flyable));
     }
     let planner = planners.main.as_ref();
@@ -249,19 +251,5 @@ fn rescuable(error: &FlyableError) -> bool {
         ),
         FlyableError::EntersThreat { .. } => true,
         _ => false,
-    }
-}
-
-/// Statistics with everything zero (no search ran).
-fn no_search_stats() -> PlanStats {
-    PlanStats {
-        length_m: 0.0,
-        nodes: 0,
-        tree_size: 0,
-        evaluations: 0,
-        iterations: 0,
-        elapsed: std::time::Duration::ZERO,
-        best_cost_history: Vec::new(),
-        stopped_by: None,
     }
 }

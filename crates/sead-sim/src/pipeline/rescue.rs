@@ -2,8 +2,6 @@
 //! path when it is already threat free (no search at all), and the exact reference path
 //! (sead-ppg's [`sead_ppg::reference`]) made flyable when the planner's result is not.
 
-use std::time::Duration;
-
 use sead_geom::{Threat, ThreatField};
 use sead_ppg::{
     FlyablePath, PlanOutcome, PlanRequest, PlanStats, PlanStatus, ReferencePlanner,
@@ -48,12 +46,7 @@ fn outcome_through(waypoints: Vec<sead_geom::Point2>) -> PlanOutcome {
         stats: PlanStats {
             length_m: path::polyline_length_m(&waypoints),
             nodes: waypoints.len(),
-            tree_size: 0,
-            evaluations: 0,
-            iterations: 0,
-            elapsed: Duration::ZERO,
-            best_cost_history: Vec::new(),
-            stopped_by: None,
+            ..PlanStats::default()
         },
         waypoints,
     }
