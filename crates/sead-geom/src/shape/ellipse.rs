@@ -16,6 +16,7 @@
 use super::arcs::{ArcClearance, ArcGeom, ArcSample};
 use super::{
     bracketed_root, clipped_unit_length, convex_min, fix_sign, line_disc_chord, segment_hits_disc,
+    segment_hits_two_discs,
 };
 use crate::{Point2, Segment, Vec2};
 
@@ -40,8 +41,6 @@ pub(crate) struct Ellipse {
     /// The inflated region lies inside the ellipse scaled by `k = 1 + margin / b`;
     /// implicit value `k^2` (with a relative safety of 1e-9).
     outer_q: f64,
-    outer_inv_a: f64,
-    outer_inv_b: f64,
     /// Rows of the map world -> frame where the base ellipse is the unit circle.
     row_x: Vec2,
     row_y: Vec2,
@@ -51,6 +50,9 @@ pub(crate) struct Ellipse {
     /// it intersects without the exact distance. The base rows when `m'` rounds to zero.
     inner_row_x: Vec2,
     inner_row_y: Vec2,
+    /// `K^2`: the inflated region lies inside that inner ellipse scaled by `K`
+    /// ([`inflated_bound`]), so a segment that misses the scaled copy misses the region.
+    inflated_q: f64,
 }
 
 /// A point classified against the (inflated) ellipse, in the ellipse frame.
@@ -69,13 +71,9 @@ impl Ellipse {
     pub(crate) fn new(center: Point2, azimuth_rad: f64, a: f64, b: f64, margin_m: f64) -> Self {
         let k = 1.0 + margin_m / b;
         let axis = Vec2::from_angle(azimuth_rad);
-        let inner_m = margin_m * (1.0 - 1e-6);
-        let (inner_row_x, inner_row_y) = if inner_m > 0.0 {
-            (axis / (a + inner_m), axis.perp() / (b + inner_m))
-        } else {
-            // The base ellipse's rows: the base test already missed, so this one does.
-            (axis / a, axis.perp() / b)
-        };
+        let inner_m = (margin_m * (1.0 - 1e-6)).max(0.0);
+        // With `m'` zero these are the base ellipse's rows.
+        let (inner_row_x, inner_row_y) = (axis / (a + inner_m), axis.perp() / (b + inner_m));
         Self {
             center,
             axis,
@@ -83,6 +81,7 @@ impl Ellipse {
             row_y: axis.perp() / b,
             inner_row_x,
             inner_row_y,
+            inflated_q: inflated_bound(a, b, margin_m, inner_m),
             a,
             b,
             margin_m,
@@ -92,8 +91,6 @@ impl Ellipse {
             r0m1: (a - b) * (a + b) / (b * b),
             rho_min: b * b / a,
             outer_q: k * k * (1.0 + 1e-9),
-            outer_inv_a: 1.0 / (k * a),
-            outer_inv_b: 1.0 / (k * b),
         }
     }
 
@@ -212,46 +209,64 @@ impl Ellipse {
         Point2::new(v.dot(self.row_x), v.dot(self.row_y))
     }
 
+    /// `p` in the frame where the inner ellipse (semi-axes `a + m'`, `b + m'`) is the unit
+    /// circle.
+    #[inline(always)]
+    fn inner_frame(&self, p: Point2) -> Point2 {
+        let v = p - self.center;
+        Point2::new(v.dot(self.inner_row_x), v.dot(self.inner_row_y))
+    }
+
     #[inline(always)]
     pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
-        let hit = segment_hits_disc(
-            self.unit_frame(seg.start),
-            self.unit_frame(seg.end),
-            Point2::ORIGIN,
-            1.0,
-        );
-        if hit || self.margin_m == 0.0 {
-            return hit;
+        if self.margin_m == 0.0 {
+            return segment_hits_disc(
+                self.unit_frame(seg.start),
+                self.unit_frame(seg.end),
+                Point2::ORIGIN,
+                1.0,
+            );
         }
         self.inflated_segment_intersects(seg)
     }
 
-    /// The margin case of [`Self::segment_intersects`] when the base ellipse is missed.
+    /// The margin case of [`Self::segment_intersects`].
     ///
-    /// Two cheap tests bracket the exact distance: a segment missing the ellipse scaled by
-    /// `k = 1 + margin / b` (which contains the region) misses; one entering the ellipse of
-    /// semi-axes `a + m'`, `b + m'` with `m' < margin` hits, since the points of that
-    /// ellipse, `((a + m') cos t, (b + m') sin t)`, lie at distance `m'` from the base
-    /// points `(a cos t, b sin t)`, and the set within `m'` of the (convex) base ellipse is
-    /// convex, so it holds their hull. The gap `margin - m' = 1e-6 margin` is far above
-    /// the rounding of the frame maps. Only segments between the two run the exact test.
+    /// One disc test in the frame of the inner ellipse of semi-axes `a + m'`, `b + m'`
+    /// (`m' < margin`), against two radii, brackets the exact distance. A segment entering
+    /// the inner ellipse intersects: its points, `((a + m') cos t, (b + m') sin t)`, lie at
+    /// distance `m'` from the base points `(a cos t, b sin t)`, and the set within `m'` of
+    /// the (convex) base ellipse is convex, so it holds their hull; the gap
+    /// `margin - m' = 1e-6 margin` is far above the rounding of the frame map. A segment
+    /// missing the inner ellipse scaled by `K` ([`inflated_bound`], which contains the
+    /// region) misses. Both answers come from the same products without a branch (hits
+    /// and misses alternate at random); only segments between the two run the exact test.
+    #[inline(always)]
     fn inflated_segment_intersects(&self, seg: &Segment) -> bool {
-        let m = self.margin_m;
-        let s = self.local(seg.start);
-        let e = self.local(seg.end);
-        let so = Point2::new(s.x * self.outer_inv_a, s.y * self.outer_inv_b);
-        let eo = Point2::new(e.x * self.outer_inv_a, e.y * self.outer_inv_b);
-        if !segment_hits_disc(so, eo, Point2::ORIGIN, 1.0) {
-            return false;
+        let (inner, outer) = segment_hits_two_discs(
+            self.inner_frame(seg.start),
+            self.inner_frame(seg.end),
+            1.0,
+            self.inflated_q,
+        );
+        if outer & !inner {
+            return self.band_segment_intersects(seg);
         }
-        let inner = |p: Point2| {
-            let v = p - self.center;
-            Point2::new(v.dot(self.inner_row_x), v.dot(self.inner_row_y))
-        };
-        if segment_hits_disc(inner(seg.start), inner(seg.end), Point2::ORIGIN, 1.0) {
-            return true;
-        }
-        self.segment_distance_outside(s, e) < m
+        inner
+    }
+
+    /// The exact test for a segment between the inner ellipse and its scaled copy: the
+    /// base ellipse's disc test (it also settles segments that round into the base but not
+    /// the inner ellipse when `m'` is below the rounding), else the exact distance.
+    #[inline(never)]
+    fn band_segment_intersects(&self, seg: &Segment) -> bool {
+        segment_hits_disc(
+            self.unit_frame(seg.start),
+            self.unit_frame(seg.end),
+            Point2::ORIGIN,
+            1.0,
+        ) || self.segment_distance_outside(self.local(seg.start), self.local(seg.end))
+            < self.margin_m
     }
 
     /// Distance to the base ellipse of a segment (ellipse frame) that does not enter it.
@@ -377,6 +392,48 @@ impl Ellipse {
     }
 }
 
+/// `K^2` such that the inflated region (margin `m`) lies inside the ellipse of semi-axes
+/// `K (a + mi)`, `K (b + mi)` (`mi <= m`), with a relative safety of 1e-9 for rounding.
+///
+/// A convex set contains another when its support function is at least the other's in
+/// every direction `n`; with `c = n_x^2`, the region's is `H(c) + m`,
+/// `H = sqrt(a^2 c + b^2 (1 - c))`, the ellipse's `K sqrt(D(c))`,
+/// `D = (a + mi)^2 c + (b + mi)^2 (1 - c)`. So `K^2 = max R`, `R = (H + m)^2 / D` on
+/// `[0, 1]`. `R >= 1` (`H` is at least the mean `a c + b (1 - c)`), and for `alpha >= 1`
+/// the set `R >= alpha` is `{(1 - alpha) H^2 + 2 m H + m^2 - alpha (D - H^2) >= 0}`:
+/// `H^2` and `D` are affine in `c` and `H` is strictly concave, so it is an interval and
+/// `R` is unimodal. Golden-section search brackets its maximiser, and on the final
+/// bracket `[lo, hi]` (`H` increasing, `D` affine) `R <= (H(hi) + m)^2 / min D(lo), D(hi)`.
+fn inflated_bound(a: f64, b: f64, m: f64, mi: f64) -> f64 {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let (a2, b2) = (a * a, b * b);
+    let (ai2, bi2) = ((a + mi) * (a + mi), (b + mi) * (b + mi));
+    let h = |c: f64| (a2 * c + b2 * (1.0 - c)).sqrt();
+    let den = |c: f64| ai2 * c + bi2 * (1.0 - c);
+    let r = |c: f64| (h(c) + m).powi(2) / den(c);
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    let mut x1 = hi - INV_PHI * (hi - lo);
+    let mut x2 = lo + INV_PHI * (hi - lo);
+    let (mut f1, mut f2) = (r(x1), r(x2));
+    // 0.618^80 < 1e-16: the bracket shrinks to a few ulps of [0, 1].
+    for _ in 0..80 {
+        if f1 < f2 {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + INV_PHI * (hi - lo);
+            f2 = r(x2);
+        } else {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - INV_PHI * (hi - lo);
+            f1 = r(x1);
+        }
+    }
+    (h(hi) + m).powi(2) / den(lo).min(den(hi)) * (1.0 + 1e-9)
+}
+
 /// Root `u = s + 1` of Eberly's `G(s) = (r0 z0 / (s + r0))^2 + (z1 / (s + 1))^2 - 1`.
 ///
 /// Solving for `u` instead of `s` avoids the cancellation `s + 1` near `s = -1` (points
@@ -449,6 +506,7 @@ impl ArcClearance for Ellipse {
 
 #[cfg(test)]
 mod tests {
+    use proptest::prelude::*;
     use rand::{Rng, SeedableRng};
     use rand_pcg::Pcg64;
 
@@ -493,5 +551,85 @@ mod tests {
             accepted += usize::from(fast);
         }
         assert!(accepted > 1_000, "only {accepted} hits exercised");
+    }
+
+    /// The exact answer the fast test must give: the base disc test, else the exact
+    /// distance of a segment outside the base ellipse.
+    fn exact(e: &Ellipse, seg: &Segment) -> bool {
+        segment_hits_disc(
+            e.unit_frame(seg.start),
+            e.unit_frame(seg.end),
+            Point2::ORIGIN,
+            1.0,
+        ) || e.segment_distance_outside(e.local(seg.start), e.local(seg.end)) < e.margin_m
+    }
+
+    /// `K^2` holds every point of the offset curve (densely sampled) and is tight: within
+    /// 1e-6 of the sampled maximum (so the band that runs the exact test stays thin).
+    #[test]
+    fn inflated_bound_holds_the_offset_curve_tightly() {
+        let mut rng = Pcg64::seed_from_u64(5);
+        for k in 0..200 {
+            let b = rng.random_range(1.0..2_000.0);
+            let a = b * [1.0 + 1e-9, 1.01, 2.5, 30.0][k % 4] * rng.random_range(1.0..1.5);
+            let m = b * [1e-9, 0.1, 1.0, 20.0][(k / 4) % 4] * rng.random_range(0.5..1.0);
+            let e = Ellipse::new(Point2::ORIGIN, 0.0, a, b, m);
+            let mi = m * (1.0 - 1e-6);
+            let mut max = 0.0_f64;
+            for i in 0..=20_000 {
+                // Outward normal angles in the first quadrant.
+                let phi = f64::from(i) / 20_000.0 * core::f64::consts::FRAC_PI_2;
+                let (c, s) = (phi.cos(), phi.sin());
+                let h = (a * a * c * c + b * b * s * s).sqrt();
+                let x = c * (a * a / h + m) / (a + mi);
+                let y = s * (b * b / h + m) / (b + mi);
+                max = max.max(x * x + y * y);
+            }
+            assert!(
+                e.inflated_q >= max,
+                "a {a} b {b} m {m}: {} < {max}",
+                e.inflated_q
+            );
+            assert!(
+                e.inflated_q <= max * (1.0 + 1e-6),
+                "a {a} b {b} m {m}: {} vs {max}",
+                e.inflated_q
+            );
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(4096))]
+        /// The fast margin test (inner ellipse, scaled bound, band) equals the exact test
+        /// on segments nearly tangent to the inflated boundary, ending near it, or far.
+        #[test]
+        fn fast_margin_test_equals_the_exact_test(
+            b in 10.0..2_000.0_f64,
+            ratio in 1.0001..20.0_f64,
+            m_rel in prop_oneof![1e-7..1e-3_f64, 1e-3..1.0_f64, 1.0..10.0_f64],
+            azimuth in 0.0..core::f64::consts::TAU,
+            t in 0.0..core::f64::consts::TAU,
+            offset_rel in prop_oneof![-1e-9..1e-9_f64, -1e-4..1e-4_f64, -0.1..0.1_f64],
+            turn in prop_oneof![-1e-6..1e-6_f64, -0.3..0.3_f64],
+            before in -2.0..1.0_f64,
+            after in -1.0..2.0_f64,
+        ) {
+            let (a, m) = (b * ratio, b * m_rel);
+            let center = Point2::new(3_000.0, -7_000.0);
+            let e = Ellipse::new(center, azimuth, a, b, m);
+            // The base point at parameter t, its outward normal and tangent (ellipse frame).
+            let (c, s) = (t.cos(), t.sin());
+            let n = Vec2::new(b * c, a * s) / (b * c).hypot(a * s);
+            let tangent = n.perp().rotate(turn);
+            let rim = Vec2::new(a * c, b * s) + n * (m * (1.0 + offset_rel));
+            let to_world = |v: Vec2| center + e.axis * v.x + e.axis.perp() * v.y;
+            let scale = a + m;
+            let seg = Segment::new(
+                to_world(rim + tangent * (before * scale)),
+                to_world(rim + tangent * (after * scale)),
+            );
+            prop_assert_eq!(e.segment_intersects(&seg), exact(&e, &seg));
+            prop_assert_eq!(e.segment_intersects(&seg.reversed()), exact(&e, &seg.reversed()));
+        }
     }
 }

@@ -127,6 +127,30 @@ pub(crate) fn segment_hits_disc(s: Point2, e: Point2, c: Point2, r2: f64) -> boo
     (ff < r2) | (gg < r2) | ((fd < 0.0) & (gd > 0.0) & (cross * cross < r2 * a))
 }
 
+/// [`segment_hits_disc`] at the origin for two squared radii at once, `(r2_in, r2_out)`:
+/// the same products, two sets of comparisons, no branch.
+#[inline(always)]
+pub(crate) fn segment_hits_two_discs(
+    s: Point2,
+    e: Point2,
+    r2_in: f64,
+    r2_out: f64,
+) -> (bool, bool) {
+    let (dx, dy) = (e.x - s.x, e.y - s.y);
+    let ff = s.x * s.x + s.y * s.y;
+    let gg = e.x * e.x + e.y * e.y;
+    let a = dx * dx + dy * dy;
+    let fd = s.x * dx + s.y * dy;
+    let gd = e.x * dx + e.y * dy;
+    let cross = s.x * e.y - s.y * e.x;
+    let cross2 = cross * cross;
+    let foot = (fd < 0.0) & (gd > 0.0);
+    (
+        (ff < r2_in) | (gg < r2_in) | (foot & (cross2 < r2_in * a)),
+        (ff < r2_out) | (gg < r2_out) | (foot & (cross2 < r2_out * a)),
+    )
+}
+
 /// Length of the parameter interval `(lo, hi)` inside `[0, 1]`.
 #[inline]
 pub(crate) fn clipped_unit_length(lo: f64, hi: f64) -> f64 {
