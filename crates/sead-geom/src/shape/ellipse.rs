@@ -16,7 +16,7 @@
 use super::arcs::{ArcClearance, ArcGeom, ArcSample};
 use super::{
     bracketed_root, clipped_unit_length, convex_min, fix_sign, line_disc_chord, segment_hits_disc,
-    segment_hits_two_discs,
+    segment_hits_unit_discs,
 };
 use crate::{Point2, Segment, Vec2};
 
@@ -44,12 +44,17 @@ pub(crate) struct Ellipse {
     /// Rows of the map world -> frame where the base ellipse is the unit circle.
     row_x: Vec2,
     row_y: Vec2,
-    /// Rows of the map world -> frame where the ellipse of semi-axes `a + m'`, `b + m'` is
-    /// the unit circle, `m' = margin (1 - 1e-6)`: that ellipse's interior lies in the
-    /// inflated region (see [`Self::inflated_segment_intersects`]), so a segment entering
-    /// it intersects without the exact distance. The base rows when `m'` rounds to zero.
-    inner_row_x: Vec2,
-    inner_row_y: Vec2,
+    /// `2 center` and the rows halved: a segment's midpoint and half extent map as
+    /// `(start + end - 2 center) / 2` and `(end - start) / 2` with the halving folded in.
+    center2: Point2,
+    half_row_x: Vec2,
+    half_row_y: Vec2,
+    /// Halved rows of the map world -> frame where the ellipse of semi-axes `a + m'`,
+    /// `b + m'` is the unit circle, `m' = margin (1 - 1e-6)`: that ellipse's interior lies
+    /// in the inflated region (see [`Self::inflated_segment_intersects`]), so a segment
+    /// entering it intersects without the exact distance. The base rows when `m'` is zero.
+    half_inner_row_x: Vec2,
+    half_inner_row_y: Vec2,
     /// `K^2`: the inflated region lies inside that inner ellipse scaled by `K`
     /// ([`inflated_bound`]), so a segment that misses the scaled copy misses the region.
     inflated_q: f64,
@@ -72,16 +77,17 @@ impl Ellipse {
         let k = 1.0 + margin_m / b;
         let axis = Vec2::from_angle(azimuth_rad);
         let inner_m = (margin_m * (1.0 - 1e-6)).max(0.0);
-        // With `m'` zero these are the base ellipse's rows.
-        let (inner_row_x, inner_row_y) = (axis / (a + inner_m), axis.perp() / (b + inner_m));
         Self {
             center,
             axis,
             row_x: axis / a,
             row_y: axis.perp() / b,
-            inner_row_x,
-            inner_row_y,
             inflated_q: inflated_bound(a, b, margin_m, inner_m),
+            center2: Point2::new(2.0 * center.x, 2.0 * center.y),
+            half_row_x: axis / (2.0 * a),
+            half_row_y: axis.perp() / (2.0 * b),
+            half_inner_row_x: axis / (2.0 * (a + inner_m)),
+            half_inner_row_y: axis.perp() / (2.0 * (b + inner_m)),
             a,
             b,
             margin_m,
@@ -209,23 +215,26 @@ impl Ellipse {
         Point2::new(v.dot(self.row_x), v.dot(self.row_y))
     }
 
-    /// `p` in the frame where the inner ellipse (semi-axes `a + m'`, `b + m'`) is the unit
-    /// circle.
+    /// The segment's midpoint and half extent in the frame of the rows `half_x`, `half_y`
+    /// (a map's rows halved).
     #[inline(always)]
-    fn inner_frame(&self, p: Point2) -> Point2 {
-        let v = p - self.center;
-        Point2::new(v.dot(self.inner_row_x), v.dot(self.inner_row_y))
+    fn mid_half(seg: &Segment, center2: Point2, half_x: Vec2, half_y: Vec2) -> (Vec2, Vec2) {
+        let sum = Vec2::new(
+            seg.start.x + seg.end.x - center2.x,
+            seg.start.y + seg.end.y - center2.y,
+        );
+        let diff = seg.end - seg.start;
+        (
+            Vec2::new(sum.dot(half_x), sum.dot(half_y)),
+            Vec2::new(diff.dot(half_x), diff.dot(half_y)),
+        )
     }
 
     #[inline(always)]
     pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
         if self.margin_m == 0.0 {
-            return segment_hits_disc(
-                self.unit_frame(seg.start),
-                self.unit_frame(seg.end),
-                Point2::ORIGIN,
-                1.0,
-            );
+            let (mid, half) = Self::mid_half(seg, self.center2, self.half_row_x, self.half_row_y);
+            return segment_hits_unit_discs(mid, half, 1.0).0;
         }
         self.inflated_segment_intersects(seg)
     }
@@ -243,12 +252,13 @@ impl Ellipse {
     /// and misses alternate at random); only segments between the two run the exact test.
     #[inline(always)]
     fn inflated_segment_intersects(&self, seg: &Segment) -> bool {
-        let (inner, outer) = segment_hits_two_discs(
-            self.inner_frame(seg.start),
-            self.inner_frame(seg.end),
-            1.0,
-            self.inflated_q,
+        let (mid, half) = Self::mid_half(
+            seg,
+            self.center2,
+            self.half_inner_row_x,
+            self.half_inner_row_y,
         );
+        let (inner, outer) = segment_hits_unit_discs(mid, half, self.inflated_q);
         if outer & !inner {
             return self.band_segment_intersects(seg);
         }

@@ -127,27 +127,29 @@ pub(crate) fn segment_hits_disc(s: Point2, e: Point2, c: Point2, r2: f64) -> boo
     (ff < r2) | (gg < r2) | ((fd < 0.0) & (gd > 0.0) & (cross * cross < r2 * a))
 }
 
-/// [`segment_hits_disc`] at the origin for two squared radii at once, `(r2_in, r2_out)`:
-/// the same products, two sets of comparisons, no branch.
+/// The closed segment `mid - half`..`mid + half` meets the open unit disc at the origin
+/// (`.0`) and the open disc of squared radius `r2_out >= 1` (`.1`).
+///
+/// The segment as its midpoint and half extent: three dot products and a cross product
+/// instead of the six of [`segment_hits_disc`], and both radii from the same products,
+/// without a branch. With `C = |mid|^2`, `A = |half|^2`, `B = mid . half`: the nearer end
+/// has squared norm `C + A - 2 |B|`, and the foot of the origin lies strictly inside when
+/// `|B| < A`, at squared distance `(mid x half)^2 / A`. Exactly symmetric in the ends:
+/// swapping them negates `half` (and `B` and the cross product) without rounding, which
+/// leaves every comparison the same. The nearer end's norm carries a rounding of a few
+/// ulps of `C + A`, the segment's own extent in the unit frame.
 #[inline(always)]
-pub(crate) fn segment_hits_two_discs(
-    s: Point2,
-    e: Point2,
-    r2_in: f64,
-    r2_out: f64,
-) -> (bool, bool) {
-    let (dx, dy) = (e.x - s.x, e.y - s.y);
-    let ff = s.x * s.x + s.y * s.y;
-    let gg = e.x * e.x + e.y * e.y;
-    let a = dx * dx + dy * dy;
-    let fd = s.x * dx + s.y * dy;
-    let gd = e.x * dx + e.y * dy;
-    let cross = s.x * e.y - s.y * e.x;
+pub(crate) fn segment_hits_unit_discs(mid: Vec2, half: Vec2, r2_out: f64) -> (bool, bool) {
+    let c = mid.x * mid.x + mid.y * mid.y;
+    let a = half.x * half.x + half.y * half.y;
+    let b = (mid.x * half.x + mid.y * half.y).abs();
+    let cross = mid.x * half.y - mid.y * half.x;
     let cross2 = cross * cross;
-    let foot = (fd < 0.0) & (gd > 0.0);
+    let near = c + a - (b + b);
+    let foot = b < a;
     (
-        (ff < r2_in) | (gg < r2_in) | (foot & (cross2 < r2_in * a)),
-        (ff < r2_out) | (gg < r2_out) | (foot & (cross2 < r2_out * a)),
+        (near < 1.0) | (foot & (cross2 < a)),
+        (near < r2_out) | (foot & (cross2 < r2_out * a)),
     )
 }
 
