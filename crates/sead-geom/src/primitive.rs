@@ -81,8 +81,13 @@ impl Segment {
     /// Every coordinate is finite (and their sum is: magnitudes beyond about 4e307 m, where
     /// lengths overflow anyway, count as invalid too). One check in the hot path.
     #[inline]
+    #[allow(clippy::eq_op)]
     pub fn is_valid(&self) -> bool {
-        (self.start.x + self.start.y + self.end.x + self.end.y).is_finite()
+        let sum = self.start.x + self.start.y + self.end.x + self.end.y;
+        // `is_finite` in float instructions and one branch instead of a move to the integer
+        // unit and two 64-bit constants: `inf - inf` and `NaN - NaN` are NaN (unordered,
+        // so `<=` is false), any finite `x - x` is +0.
+        sum - sum <= 0.0
     }
 
     /// The same points flown from `end` to `start`.

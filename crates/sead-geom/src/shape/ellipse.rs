@@ -55,6 +55,8 @@ pub(crate) struct Ellipse {
     /// entering it intersects without the exact distance. The base rows when `m'` is zero.
     half_inner_row_x: Vec2,
     half_inner_row_y: Vec2,
+    /// `margin_m > 0` (a byte test in the hot path instead of a float compare).
+    inflated: bool,
     /// `K^2`: the inflated region lies inside that inner ellipse scaled by `K`
     /// ([`inflated_bound`]), so a segment that misses the scaled copy misses the region.
     inflated_q: f64,
@@ -82,6 +84,7 @@ impl Ellipse {
             axis,
             row_x: axis / a,
             row_y: axis.perp() / b,
+            inflated: margin_m > 0.0,
             inflated_q: inflated_bound(a, b, margin_m, inner_m),
             center2: Point2::new(2.0 * center.x, 2.0 * center.y),
             half_row_x: axis / (2.0 * a),
@@ -232,7 +235,7 @@ impl Ellipse {
 
     #[inline(always)]
     pub(crate) fn segment_intersects(&self, seg: &Segment) -> bool {
-        if self.margin_m == 0.0 {
+        if !self.inflated {
             let (mid, half) = Self::mid_half(seg, self.center2, self.half_row_x, self.half_row_y);
             return segment_hits_unit_discs(mid, half, 1.0).0;
         }
@@ -259,7 +262,10 @@ impl Ellipse {
             self.half_inner_row_y,
         );
         let (inner, outer) = segment_hits_unit_discs(mid, half, self.inflated_q);
-        if outer & !inner {
+        // `inner` implies `outer` (`K^2 >= 1`), so they differ exactly in the band; one
+        // comparison keeps the compiler from splitting this into two unpredictable
+        // branches (on `outer`, then `inner`).
+        if outer != inner {
             return self.band_segment_intersects(seg);
         }
         inner
