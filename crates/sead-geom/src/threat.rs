@@ -8,7 +8,7 @@
 //! |---|---|---|---|
 //! | circle | closed form | closed form (quadratic) | closed form (two circles) |
 //! | triangle, polygon | edge functions, nearest edge | separating axes, Cyrus-Beck clip | closed form (circle-line and circle-circle crossings) |
-//! | ellipse | implicit function, Eberly distance | quadratic; with a margin, convex 1-D minimum and roots | certified subdivision |
+//! | ellipse | implicit function, Eberly distance | quadratic; with a margin, two disc tests bracket a convex 1-D minimum and roots | certified subdivision |
 //!
 //! "Certified subdivision" (see [`crate::ARC_TOLERANCE_M`]): exposure is exact to within
 //! `1e-9` m per boundary crossing, clearance to within `1e-9` m. The boundary and tangency

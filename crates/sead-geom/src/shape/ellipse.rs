@@ -6,11 +6,15 @@
 //! base ellipse; distances are Eberly's exact point-ellipse distance ("Distance from a Point
 //! to an Ellipse, an Ellipsoid, or a Hyperellipsoid", 2013), whose one-dimensional root is
 //! found by a bracketed Newton iteration (monotone from the left bracket end, bisection
-//! fallback). Segments, margin zero: the quadratic of the line in the frame where the
-//! ellipse is the unit circle. Segments with a margin: the distance to a convex set is
-//! convex along a segment, so its minimum is found in closed form (the support point of
-//! the ellipse in the line's normal direction, or an end point) and the chord of the
-//! offset region by two bracketed roots on either side of it. Arcs: certified
+//! fallback). Segment intersection, margin zero: the segment's midpoint and half extent
+//! mapped once into the frame where the ellipse is the unit circle, and a branch-free disc
+//! test. With a margin, the same test in the frame of an ellipse inside the region, against
+//! two radii: inside it hits, outside its scaled copy (which holds the region) it misses,
+//! and only the thin band between them (1 of the bench's 1 024 segments) runs the exact
+//! distance. Segment distances and exposure: the distance to a convex set is convex along
+//! a segment, so its minimum is found in closed form (the support point of the ellipse in
+//! the line's normal direction, or an end point) and the chord of the offset region by two
+//! bracketed roots on either side of it. Arcs: certified
 //! subdivision ([`super::arcs`]) with the curvature bound `2 b / a^2 + 1 / R`.
 
 use super::arcs::{ArcClearance, ArcGeom, ArcSample};
