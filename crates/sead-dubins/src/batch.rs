@@ -36,10 +36,7 @@ fn check_all(pairs: &[(Pose2, Pose2)], radius_m: f64) -> Result<(), DubinsError>
 #[inline]
 fn shortest_checked(start: Pose2, goal: Pose2, radius_m: f64) -> Result<(Word, f64), DubinsError> {
     let q = Query::new_unchecked_finite(start, goal, radius_m)?;
-    q.shortest_fast().ok_or(DubinsError::OutOfRange {
-        distance_m: start.position.distance(goal.position),
-        radius_m,
-    })
+    Ok(q.shortest_fast())
 }
 
 /// Shortest lengths (metres) of all `(start, goal)` pairs at `radius_m`, in parallel, in

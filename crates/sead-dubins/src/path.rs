@@ -166,7 +166,7 @@ impl DubinsPath {
             distance_m: start.position.distance(goal.position),
             radius_m,
         };
-        let (word, _, known) = q.shortest_fast_params().ok_or_else(out_of_range)?;
+        let (word, _, known) = q.shortest_fast_params();
         let params = match known {
             Some(p) => p,
             None => q.solve(word).ok_or_else(out_of_range)?,
@@ -244,11 +244,7 @@ impl DubinsPath {
         goal: Pose2,
         radius_m: f64,
     ) -> Result<(Word, f64), DubinsError> {
-        let q = Query::new(start, goal, radius_m)?;
-        q.shortest_fast().ok_or(DubinsError::OutOfRange {
-            distance_m: start.position.distance(goal.position),
-            radius_m,
-        })
+        Ok(Query::new(start, goal, radius_m)?.shortest_fast())
     }
 
     /// A path from its parts, checked: finite start, valid radius, finite non-negative

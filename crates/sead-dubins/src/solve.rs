@@ -66,6 +66,16 @@ fn signed_angle(a: Vec2, b: Vec2) -> f64 {
     a.cross(b).atan2(a.dot(b))
 }
 
+/// The signed angle from unit vector `a` to vector `b` (non-zero, of any length) for the
+/// fast length: `atan2` of the `libm` crate (musl's, within an ulp of the platform's), pure
+/// Rust without the rounding-mode save and restore of glibc's `atan2`, which made that call
+/// a quarter of the fast length's time. It may differ from [`signed_angle`] in the last bit,
+/// so lengths computed with it agree with the built paths' to rounding (1e-12 relative).
+#[inline]
+fn signed_angle_fast(a: Vec2, b: Vec2) -> f64 {
+    libm::atan2(a.cross(b), a.dot(b))
+}
+
 /// A validated query, with everything the six words share.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Query {
@@ -240,6 +250,14 @@ impl Query {
     /// LSR (`s0 = 1`) or RSL (`s0 = -1`): the inner tangent of two opposite circles.
     #[inline]
     fn inner(&self, s0: f64, c0: Vec2, c1: Vec2) -> Option<Params> {
+        self.inner_with::<false>(s0, c0, c1)
+    }
+
+    /// [`Query::inner`]; with `FAST` the turn angle comes from [`signed_angle_fast`] on the
+    /// unnormalised tangent direction (atan2 is scale-invariant; that saves a square root
+    /// and two divisions), equal to `inner`'s to rounding.
+    #[inline]
+    fn inner_with<const FAST: bool>(&self, s0: f64, c0: Vec2, c1: Vec2) -> Option<Params> {
         let v = c1 - c0;
         let dist_sq = v.length_squared();
         let four_r_sq = 4.0 * self.r * self.r;
@@ -248,10 +266,17 @@ impl Query {
             return None;
         }
         let straight = straight_sq.max(0.0).sqrt();
-        // Direction of the tangent: v = l u - s0 2 r perp(u), solved for u.
+        // Direction of the tangent: v = l u - s0 2 r perp(u), solved for u (times |v|^2).
         let dir = v * straight + v.perp() * (s0 * 2.0 * self.r);
-        let u = unit(dir)?;
-        let first = snap(wrap_2pi(s0 * signed_angle(self.h0, u)));
+        let angle = if FAST {
+            if dir == Vec2::ZERO {
+                return None;
+            }
+            signed_angle_fast(self.h0, dir)
+        } else {
+            signed_angle(self.h0, unit(dir)?)
+        };
+        let first = snap(wrap_2pi(s0 * angle));
         // The last turn is the other way: s1 = -s0, so s1 (th1 - psi) = w(-s0) + first.
         let last = snap(wrap_2pi(self.w(-s0) + first));
         Some(Params {
@@ -383,21 +408,33 @@ impl Query {
         dist + r * turns
     }
 
-    /// The shortest word and its length. LSL and RSR are evaluated without inverse
-    /// trigonometry; LSR, RSL and the CCC words only when a lower bound of their length is
-    /// below the best so far. Agrees with `shortest_among(&Word::ALL)` to rounding (the same
-    /// word unless two words tie to rounding).
+    /// The shortest word and its length, for the fitness: [`Query::shortest_fast_params`]
+    /// with the inner words' turns from [`signed_angle_fast`], so the length agrees with the
+    /// built path's to rounding (1e-12 relative; the same word unless two words tie to
+    /// rounding).
     #[inline]
-    pub fn shortest_fast(&self) -> Option<(Word, f64)> {
-        self.shortest_fast_params()
-            .map(|(word, len, _)| (word, len))
+    pub fn shortest_fast(&self) -> (Word, f64) {
+        let (word, len, _) = self.shortest_search::<true>();
+        (word, len)
     }
 
-    /// [`Query::shortest_fast`] with the winner's parameters when they were computed on
-    /// the way (LSR, RSL and the CCC words; `None` for LSL and RSR, whose fast length
-    /// needs no parameters): `solve(word)` would return the same values.
+    /// The shortest word, its length and the winner's parameters when they were computed on
+    /// the way (LSR, RSL and the CCC words; `None` for LSL and RSR, whose fast length needs
+    /// no parameters): `solve(word)` would return the same values. LSL and RSR are
+    /// evaluated without inverse trigonometry; LSR, RSL and the CCC words only when a lower
+    /// bound of their length is below the best so far. Agrees with
+    /// `shortest_among(&Word::ALL)` to rounding (the same word unless two words tie to
+    /// rounding).
     #[inline]
-    pub fn shortest_fast_params(&self) -> Option<(Word, f64, Option<Params>)> {
+    pub fn shortest_fast_params(&self) -> (Word, f64, Option<Params>) {
+        self.shortest_search::<false>()
+    }
+
+    /// The search of [`Query::shortest_fast_params`]; with `FAST` the inner words are
+    /// solved by `inner_with::<true>` (their parameters then differ from `solve`'s in the
+    /// last bit).
+    #[inline]
+    fn shortest_search<const FAST: bool>(&self) -> (Word, f64, Option<Params>) {
         let lsl = self.outer_length_fast(1.0, self.cl0, self.cl1, self.h1);
         let rsr = self.outer_length_fast(-1.0, self.cr0, self.cr1, self.h1);
         let mut best = if rsr < lsl {
@@ -410,14 +447,19 @@ impl Query {
             if lb[word.index()] > best.1 {
                 continue;
             }
-            if let Some(p) = self.solve(word) {
+            let solved = match word {
+                Word::LSR if FAST => self.inner_with::<true>(1.0, self.cl0, self.cr1),
+                Word::RSL if FAST => self.inner_with::<true>(-1.0, self.cr0, self.cl1),
+                _ => self.solve(word),
+            };
+            if let Some(p) = solved {
                 let len = total_m(p.lengths_m(word, self.r));
                 if len < best.1 || (len == best.1 && word.index() < best.0.index()) {
                     best = (word, len, Some(p));
                 }
             }
         }
-        Some(best)
+        best
     }
 }
 

@@ -3,6 +3,7 @@
 mod batch;
 mod chain;
 mod edge_cases;
+mod fast_length;
 mod oracle;
 mod properties;
 mod table2;
