@@ -1,7 +1,7 @@
 //! Benchmarks of sead-dubins against the `dubins_paths` crate (same run, seeded inputs).
 //!
 //! - `shortest_length`: shortest length over random queries (40 km box, r in [0.3, 0.6] km),
-//!   per query; target <= 0.5x `dubins_paths`.
+//!   per query; target <= 0.45x `dubins_paths` (issue 15).
 //! - `sample_50m`: sampling the shortest path every 50 m, per point; target no slower than
 //!   `dubins_paths`.
 //! - `batch`: 100 000 shortest lengths on explicit rayon pools of 1 and 2 threads; target

@@ -214,8 +214,10 @@ impl DubinsPath {
 
     /// Length of the shortest path in metres, without building it: the fast path for
     /// fitness evaluations. Equal to `shortest(..)?.length_m()` to rounding (1e-12
-    /// relative); LSL and RSR are evaluated without inverse trigonometry and the other words
-    /// only when a lower bound of their length beats the best so far.
+    /// relative); LSL and RSR are evaluated without inverse trigonometry, the other words
+    /// only when a lower bound of their length beats the best so far, and the inner words'
+    /// turns with the `libm` crate's `atan2` (built paths use the platform's, so the two
+    /// lengths may differ in the last bits).
     ///
     /// # Errors
     /// As [`DubinsPath::with_word`].
