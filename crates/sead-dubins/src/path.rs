@@ -166,7 +166,7 @@ impl DubinsPath {
             distance_m: start.position.distance(goal.position),
             radius_m,
         };
-        let (word, _, known) = q.shortest_fast_params().ok_or_else(out_of_range)?;
+        let (word, _, known) = q.shortest_fast_params();
         let params = match known {
             Some(p) => p,
             None => q.solve(word).ok_or_else(out_of_range)?,
@@ -214,8 +214,10 @@ impl DubinsPath {
 
     /// Length of the shortest path in metres, without building it: the fast path for
     /// fitness evaluations. Equal to `shortest(..)?.length_m()` to rounding (1e-12
-    /// relative); LSL and RSR are evaluated without inverse trigonometry and the other words
-    /// only when a lower bound of their length beats the best so far.
+    /// relative); LSL and RSR are evaluated without inverse trigonometry, the other words
+    /// only when a lower bound of their length beats the best so far, and the inner words'
+    /// turns with the `libm` crate's `atan2` (built paths use the platform's, so the two
+    /// lengths may differ in the last bits).
     ///
     /// # Errors
     /// As [`DubinsPath::with_word`].
@@ -244,11 +246,7 @@ impl DubinsPath {
         goal: Pose2,
         radius_m: f64,
     ) -> Result<(Word, f64), DubinsError> {
-        let q = Query::new(start, goal, radius_m)?;
-        q.shortest_fast().ok_or(DubinsError::OutOfRange {
-            distance_m: start.position.distance(goal.position),
-            radius_m,
-        })
+        Ok(Query::new(start, goal, radius_m)?.shortest_fast())
     }
 
     /// A path from its parts, checked: finite start, valid radius, finite non-negative
