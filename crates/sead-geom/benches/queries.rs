@@ -1,10 +1,12 @@
 //! Query benchmarks (seeded): one primitive against one threat of each kind (segments and
 //! arcs: arcs against triangles and polygons are closed form, target within 2x of a segment
-//! against the same shape), against a bare segment-circle loop as the baseline, and whole-field queries with 20, 200 and 2000
-//! threats against a brute-force loop over all threats.
+//! against the same shape), against a bare segment-circle loop as the baseline, and
+//! whole-field queries with 20, 200 and 2000 threats against a brute-force loop over all
+//! threats.
 //!
-//! Every benchmark runs a batch of `BATCH` primitives; criterion's throughput line gives
-//! the time per primitive (`elem/s`), and the printed `ns/query` line the same directly.
+//! Every benchmark runs a batch of `BATCH` primitives: criterion's time is per batch, and
+//! its throughput line (`elem/s`) gives the rate per primitive (time / `BATCH` = time per
+//! query).
 
 // Bench fixtures are fixed, valid specs.
 #![allow(clippy::unwrap_used)]
