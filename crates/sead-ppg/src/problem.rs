@@ -382,7 +382,7 @@ impl<'f> WaypointProblem<'f> {
                 }
             };
             for prim in leg.primitives_iter() {
-                hits += self.field.count_intersecting(&prim);
+                hits += self.circles.count_primitive(self.field.threats(), &prim);
             }
             if hits > 0 {
                 let j3 = self.penalty_delta * hits as f64;

@@ -1,0 +1,299 @@
+//! The grid of large fields: square cells listing the circles whose (slack-grown) box meets
+//! them, and the walks of a segment's and a box's cells that report each circle once.
+
+use sead_geom::{BoundingCircle, Point2};
+
+use super::{circle_bounds, clamped_index, rounding_slack};
+
+/// At most this many grid cells per side.
+const MAX_CELLS_PER_SIDE: usize = 256;
+
+/// Square cells over the circles' boxes, each listing the circles whose box meets it
+/// (grown by a rounding slack), in compressed rows.
+#[derive(Clone, Debug)]
+pub(super) struct Grid {
+    /// Lower-left corner, metres, as `[x, y]`.
+    origin: [f64; 2],
+    cell_m: f64,
+    inv_cell: f64,
+    /// Cells along x and y.
+    n: [usize; 2],
+    /// Slack added to every box, metres: covers the rounding of cell indices.
+    slack_m: f64,
+    /// `items[starts[c]..starts[c + 1]]` are the circles of cell `c = iy * nx + ix`.
+    starts: Vec<u32>,
+    items: Vec<u32>,
+    /// Every circle's cells, `[x0, x1, y0, y1]` (inclusive): where a walk tells whether it
+    /// has met a circle before without any per-query memory.
+    rects: Vec<[u16; 4]>,
+}
+
+/// A cell range `lo..=hi` along one axis (empty when `lo > hi`).
+#[derive(Clone, Copy, Debug)]
+struct Span {
+    lo: usize,
+    hi: usize,
+}
+
+impl Span {
+    const EMPTY: Self = Self { lo: 1, hi: 0 };
+
+    #[inline(always)]
+    fn meets(self, lo: usize, hi: usize) -> bool {
+        self.lo.max(lo) <= self.hi.min(hi)
+    }
+}
+
+/// The segment as the walk needs it: `u` is the axis of its larger extent (the walk steps
+/// along it line by line), `v` the other; every line's cells along `v` are a span.
+struct Walk {
+    u: usize,
+    /// Start point, `[x, y]`.
+    a: [f64; 2],
+    /// `d[v] / d[u]`, at most 1 in magnitude (0 for a point): the span of a line is
+    /// computed with an error of a few ulps of the coordinates.
+    slope: f64,
+    /// The segment's extent along `u` and `v`, `(min, max)`.
+    range_u: (f64, f64),
+    range_v: (f64, f64),
+    slack_m: f64,
+}
+
+impl Grid {
+    /// The grid of `circles` (finite, not empty, fewer than 2^32); `None` otherwise.
+    pub(super) fn build(circles: &[BoundingCircle]) -> Option<Self> {
+        let finite = circles
+            .iter()
+            .all(|c| c.center.is_finite() && c.radius_m.is_finite());
+        if !finite || circles.is_empty() || circles.len() > u32::MAX as usize {
+            return None;
+        }
+        let (lo, hi) = circle_bounds(circles);
+        let mut diameters: Vec<f64> = circles.iter().map(|c| 2.0 * c.radius_m).collect();
+        diameters.sort_by(f64::total_cmp);
+        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
+        let cell_m = diameters[diameters.len() / 2]
+            .max(w.max(h) / MAX_CELLS_PER_SIDE as f64)
+            .max(1e-3);
+        let slack_m = rounding_slack(lo, hi, cell_m);
+        // Indices round to the nearest cell, so the far edge may need one more.
+        let nx = ((w / cell_m).floor() as usize + 2).min(MAX_CELLS_PER_SIDE + 2);
+        let ny = ((h / cell_m).floor() as usize + 2).min(MAX_CELLS_PER_SIDE + 2);
+        let mut grid = Self {
+            origin: [lo.x, lo.y],
+            cell_m,
+            inv_cell: 1.0 / cell_m,
+            n: [nx, ny],
+            slack_m,
+            starts: vec![0; nx * ny + 1],
+            items: Vec::new(),
+            rects: Vec::with_capacity(circles.len()),
+        };
+        for c in circles {
+            let s = c.radius_m + slack_m;
+            let (p, q) = (
+                [c.center.x - s, c.center.y - s],
+                [c.center.x + s, c.center.y + s],
+            );
+            // Fewer than 2^16 cells per side.
+            grid.rects.push([
+                grid.index(p[0], 0) as u16,
+                grid.index(q[0], 0) as u16,
+                grid.index(p[1], 1) as u16,
+                grid.index(q[1], 1) as u16,
+            ]);
+        }
+        // Two passes: count per cell, then fill.
+        let mut counts = vec![0u32; nx * ny];
+        for r in &grid.rects {
+            for iy in r[2]..=r[3] {
+                for ix in r[0]..=r[1] {
+                    counts[usize::from(iy) * nx + usize::from(ix)] += 1;
+                }
+            }
+        }
+        let mut total = 0u32;
+        for (cell, n) in counts.iter().enumerate() {
+            grid.starts[cell] = total;
+            total += n;
+        }
+        grid.starts[nx * ny] = total;
+        grid.items = vec![0; total as usize];
+        let mut fill = grid.starts.clone();
+        for (i, r) in grid.rects.iter().enumerate() {
+            for iy in r[2]..=r[3] {
+                for ix in r[0]..=r[1] {
+                    let slot = &mut fill[usize::from(iy) * nx + usize::from(ix)];
+                    grid.items[*slot as usize] = i as u32;
+                    *slot += 1;
+                }
+            }
+        }
+        Some(grid)
+    }
+
+    /// Clamped cell index of coordinate `v` along `axis` (0: x, 1: y): cell `k` holds the
+    /// coordinates that [`clamped_index`] rounds to `k`. Only its monotony matters (the
+    /// cells of a box are those between the cells of its corners).
+    #[inline(always)]
+    fn index(&self, v: f64, axis: usize) -> usize {
+        clamped_index(
+            (v - self.origin[axis]) * self.inv_cell,
+            (self.n[axis] - 1) as f64,
+        )
+    }
+
+    /// The circles of cell `(ix, iy)`.
+    #[inline(always)]
+    fn cell(&self, ix: usize, iy: usize) -> &[u32] {
+        let c = iy * self.n[0] + ix;
+        &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+    }
+
+    /// The circles of the cell of the finite point `p`.
+    #[inline]
+    pub(super) fn at_point(&self, p: Point2) -> &[u32] {
+        self.cell(self.index(p.x, 0), self.index(p.y, 1))
+    }
+
+    /// Calls `f(i)` once for every circle listed in a cell that the finite segment `a`-`b`
+    /// touches, i.e. for every circle whose box the segment meets, and maybe a few more;
+    /// returns the sum of `f`.
+    ///
+    /// The walk steps through the lines of cells across the segment's longer axis `u`, and
+    /// in each through the span of cells along `v` that the segment's part within the
+    /// line (grown by a slack) covers. A circle is reported at the first cell of its box
+    /// that the walk visits: a candidate listed in cell `(k, m)` is skipped when an
+    /// earlier cell of the same line, or an earlier line's span, lies in its box. So no
+    /// candidate list, sort or visited set is needed, and the walk allocates nothing.
+    #[inline]
+    pub(super) fn sum_along(
+        &self,
+        a: Point2,
+        b: Point2,
+        mut f: impl FnMut(usize) -> usize,
+    ) -> usize {
+        let walk = self.walk(a, b);
+        let (u, v) = (walk.u, 1 - walk.u);
+        let first = self.index(walk.range_u.0 - walk.slack_m, u);
+        let last = self.index(walk.range_u.1 + walk.slack_m, u);
+        let mut n = 0;
+        let mut prev = Span::EMPTY;
+        for k in first..=last {
+            let span = self.span(&walk, k);
+            for m in span.lo..=span.hi {
+                let (ix, iy) = if u == 0 { (k, m) } else { (m, k) };
+                for &i in self.cell(ix, iy) {
+                    let r = self.rects[i as usize];
+                    let (u0, v0, v1) = (
+                        usize::from(r[2 * u]),
+                        usize::from(r[2 * v]),
+                        usize::from(r[2 * v + 1]),
+                    );
+                    // An earlier cell of this line lies in the box.
+                    if m > v0.max(span.lo) {
+                        continue;
+                    }
+                    // An earlier line's span meets the box (the line before is at hand;
+                    // the ones before it are computed again, exactly as they were).
+                    if k > u0 && k > first {
+                        if prev.meets(v0, v1) {
+                            continue;
+                        }
+                        if (u0.max(first)..k - 1).any(|j| self.span(&walk, j).meets(v0, v1)) {
+                            continue;
+                        }
+                    }
+                    n += f(i as usize);
+                }
+            }
+            prev = span;
+        }
+        n
+    }
+
+    /// Calls `f(i)` once for every circle listed in a cell that the finite box `lo`-`hi`
+    /// meets (each at the first such cell in row order); returns the sum of `f`.
+    #[inline]
+    pub(super) fn sum_in_box(
+        &self,
+        lo: Point2,
+        hi: Point2,
+        mut f: impl FnMut(usize) -> usize,
+    ) -> usize {
+        let s = self.slack_m + rounding_slack(lo, hi, 0.0);
+        let (x0, x1) = (self.index(lo.x - s, 0), self.index(hi.x + s, 0));
+        let (y0, y1) = (self.index(lo.y - s, 1), self.index(hi.y + s, 1));
+        let mut n = 0;
+        for iy in y0..=y1 {
+            for ix in x0..=x1 {
+                for &i in self.cell(ix, iy) {
+                    let r = self.rects[i as usize];
+                    let first_x = usize::from(r[0]).max(x0);
+                    let first_y = usize::from(r[2]).max(y0);
+                    if ix == first_x && iy == first_y {
+                        n += f(i as usize);
+                    }
+                }
+            }
+        }
+        n
+    }
+
+    /// The walk of the finite segment `a`-`b`.
+    #[inline(always)]
+    fn walk(&self, a: Point2, b: Point2) -> Walk {
+        let ordered = |p: f64, q: f64| if p <= q { (p, q) } else { (q, p) };
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        let u = usize::from(dy.abs() > dx.abs());
+        let (du, dv) = if u == 0 { (dx, dy) } else { (dy, dx) };
+        let (rx, ry) = (ordered(a.x, b.x), ordered(a.y, b.y));
+        Walk {
+            u,
+            a: [a.x, a.y],
+            slope: if du != 0.0 { dv / du } else { 0.0 },
+            range_u: if u == 0 { rx } else { ry },
+            range_v: if u == 0 { ry } else { rx },
+            // The segment's own coordinates may be far larger than the field's.
+            slack_m: self.slack_m + rounding_slack(a, b, 0.0),
+        }
+    }
+
+    /// The cells along `v` of line `k` (along `u`) that the segment's part within the
+    /// line, grown by the slack, covers.
+    ///
+    /// Line `k` holds the coordinates `t` with `(t - origin) / cell` rounded to `k`,
+    /// `[origin + (k - 1/2) cell, origin + (k + 1/2) cell]` up to rounding (unbounded
+    /// beyond the first and the last line); the slack covers that rounding, the one of
+    /// the segment's coordinate along `v` at `t` (`|slope| <= 1`) and the index's.
+    #[inline(always)]
+    fn span(&self, walk: &Walk, k: usize) -> Span {
+        let (u, v) = (walk.u, 1 - walk.u);
+        let s = walk.slack_m;
+        let mid = self.origin[u] + k as f64 * self.cell_m;
+        let lo = if k == 0 {
+            f64::NEG_INFINITY
+        } else {
+            mid - 0.5 * self.cell_m
+        };
+        let hi = if k + 1 == self.n[u] {
+            f64::INFINITY
+        } else {
+            mid + 0.5 * self.cell_m
+        };
+        let t0 = (lo - s).max(walk.range_u.0);
+        let t1 = (hi + s).min(walk.range_u.1);
+        if t0 > t1 {
+            return Span::EMPTY;
+        }
+        let at = |t: f64| walk.a[v] + (t - walk.a[u]) * walk.slope;
+        let (p, q) = (at(t0), at(t1));
+        let (p, q) = if p <= q { (p, q) } else { (q, p) };
+        let p = p.max(walk.range_v.0);
+        let q = q.min(walk.range_v.1);
+        Span {
+            lo: self.index(p - s, v),
+            hi: self.index(q + s, v),
+        }
+    }
+}
