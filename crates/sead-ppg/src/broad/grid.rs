@@ -8,6 +8,14 @@ use super::{circle_bounds, clamped_index, rounding_slack};
 /// At most this many grid cells per side.
 const MAX_CELLS_PER_SIDE: usize = 256;
 
+/// Cell side over the median circle diameter. A segment's walk costs per line and per
+/// cell (the span, the cell's range, a branch each) more than per listed circle (its box
+/// check and circle test), so cells larger than the circles pay: on the 2 000-threat
+/// field of the scaling bench (median diameter about 400 m, paths of 20 to 50 km) the
+/// fitness took 7.0 ms at 1 diameter, 6.0 at 2, 5.0 at 3, 4.9 at 4 and 5.6 at 6 (one
+/// loaded run; 54 lines, 76 cells, 365 listed and 296 tested circles per evaluation at 4).
+const CELL_OVER_DIAMETER: f64 = 4.0;
+
 /// Square cells over the circles' boxes, each listing the circles whose box meets it
 /// (grown by a rounding slack), in compressed rows.
 #[derive(Clone, Debug)]
@@ -72,7 +80,7 @@ impl Grid {
         let mut diameters: Vec<f64> = circles.iter().map(|c| 2.0 * c.radius_m).collect();
         diameters.sort_by(f64::total_cmp);
         let (w, h) = (hi.x - lo.x, hi.y - lo.y);
-        let cell_m = diameters[diameters.len() / 2]
+        let cell_m = (CELL_OVER_DIAMETER * diameters[diameters.len() / 2])
             .max(w.max(h) / MAX_CELLS_PER_SIDE as f64)
             .max(1e-3);
         let slack_m = rounding_slack(lo, hi, cell_m);
@@ -238,6 +246,17 @@ impl Grid {
             }
         }
         n
+    }
+
+    /// Cells along x and y, the lower-left corner and the cell side, metres: where the
+    /// tests put segments along cell boundaries and through cell corners.
+    #[cfg(test)]
+    pub(super) fn layout(&self) -> ([usize; 2], Point2, f64) {
+        (
+            self.n,
+            Point2::new(self.origin[0], self.origin[1]),
+            self.cell_m,
+        )
     }
 
     /// The walk of the finite segment `a`-`b`.

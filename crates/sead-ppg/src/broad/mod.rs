@@ -12,13 +12,19 @@
 //! that mask run the circle test, in field order, and only those that pass it the exact
 //! test.
 //!
-//! Larger fields bucket each circle's box into square cells of about the median circle
-//! diameter: a point looks at its one cell; a segment is cut into pieces no longer than a
-//! cell and looks at the (at most 3 x 3) cells each piece's box covers, collects the
-//! threats whose circle meets the whole segment, and removes repeats before the exact
-//! tests. Either way the answer is the exact count (a circle contains its threat's region,
-//! and every box is grown by a rounding slack, so skipping a threat whose circle misses
-//! never changes a count), so the order of the candidates cannot change a result.
+//! Larger fields bucket each circle's box into square cells of a few median circle
+//! diameters (`grid.rs`): a point looks at its one cell; a segment walks the cells it
+//! touches, line by line across its longer axis, and meets every circle listed there once
+//! (at the first cell of the circle's box that the walk visits), with no candidate list.
+//!
+//! A circle that passes its test then meets the threat's *inner disc*, a disc around the
+//! circle's centre inside the threat's region, shrunk far beyond rounding: a point in it,
+//! or a segment reaching into it, is inside the threat, so it counts without the exact
+//! test (on the scaling bench's 2 000-threat field 30 of the 39 segment hits per
+//! evaluation). Only the rest run the exact test. Either way the answer is the exact count
+//! (a circle contains its threat's region, and every box is grown by a rounding slack, so
+//! skipping a threat whose circle misses never changes a count), so the order of the
+//! candidates cannot change a result.
 
 mod grid;
 #[cfg(test)]

@@ -177,3 +177,83 @@ proptest::proptest! {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+
+    /// Grid fields (more than 64 threats): segments along cell boundaries and cell centre
+    /// lines, through cell corners (diagonals, steep and flat), ending on a corner or of
+    /// zero length there, and arcs around corners, give the brute-force counts.
+    #[test]
+    fn grid_counts_equal_brute_force_on_cell_lines(
+        seeds in proptest::collection::vec(
+            (-8_000i32..8_000, -8_000i32..8_000, 10u16..600, 0u8..2),
+            65..220,
+        ),
+        picks in proptest::collection::vec(
+            (0usize..400, 0usize..400, 0usize..400, 0usize..400, 0u8..10),
+            48,
+        ),
+    ) {
+        let field = exact_field(&seeds);
+        let threats = field.threats();
+        let index = CircleIndex::new(threats);
+        let grid = index.grid.as_ref().expect("more than 64 threats get a grid");
+        let ([nx, ny], origin, cell_m) = grid.layout();
+        // Cell k along an axis spans origin + (k -+ 1/2) cell: its boundaries are the
+        // half-integer lines, its centre lines the integer ones.
+        let at = |k: usize, n: usize, o: f64, half: bool| {
+            o + ((k % (n + 1)) as f64 - if half { 0.5 } else { 0.0 }) * cell_m
+        };
+        for &(i, j, k, l, how) in &picks {
+            let (x0, x1) = (at(i, nx, origin.x, true), at(k, nx, origin.x, true));
+            let (y0, y1) = (at(j, ny, origin.y, true), at(l, ny, origin.y, true));
+            let (a, b) = match how {
+                // Along a vertical and a horizontal boundary.
+                0 => (Point2::new(x0, y0), Point2::new(x0, y1)),
+                1 => (Point2::new(x0, y0), Point2::new(x1, y0)),
+                // Corner to corner (any slope, also exactly 45 degrees).
+                2 => (Point2::new(x0, y0), Point2::new(x1, y1)),
+                3 => (Point2::new(x0, y0), Point2::new(x0 + (y1 - y0), y1)),
+                // Along centre lines.
+                4 => (
+                    Point2::new(at(i, nx, origin.x, false), y0),
+                    Point2::new(at(i, nx, origin.x, false), y1),
+                ),
+                5 => (
+                    Point2::new(x0, at(j, ny, origin.y, false)),
+                    Point2::new(x1, at(j, ny, origin.y, false)),
+                ),
+                // From a threat's centre to a corner, and a point on a corner.
+                6 => {
+                    let (x, y, _, _) = seeds[i % seeds.len()];
+                    (Point2::new(f64::from(x), f64::from(y)), Point2::new(x1, y1))
+                }
+                7 => (Point2::new(x0, y0), Point2::new(x0, y0)),
+                // Nearly flat and nearly steep through a corner, from outside the grid.
+                8 => (
+                    Point2::new(x0 - 3.0 * cell_m * nx as f64, y0 - 1e-7),
+                    Point2::new(x1, y0 + 1e-7),
+                ),
+                _ => (Point2::new(x0 + 1e-9, y0 - 9.0e4), Point2::new(x0 - 1e-9, y1)),
+            };
+            let (points, segments) = brute(threats, a, b);
+            proptest::prop_assert_eq!(index.count_containing(threats, a), points);
+            proptest::prop_assert_eq!(index.count_segment(threats, a, b), segments, "{:?} {:?}", a, b);
+            proptest::prop_assert_eq!(index.any_segment(threats, a, b), segments > 0);
+            // An arc around the corner, its box on the cell lines.
+            let radius_m = (x1 - x0).abs().max(1.0);
+            let arc = Primitive::Arc(sead_geom::Arc {
+                center: a,
+                radius_m,
+                start_angle_rad: f64::from(how) * 0.7,
+                sweep_rad: 4.0 - f64::from(how),
+            });
+            proptest::prop_assert_eq!(
+                index.count_primitive(threats, &arc),
+                threats.iter().filter(|t| t.intersects(&arc)).count()
+            );
+            proptest::prop_assert_eq!(index.count_primitive(threats, &arc), field.count_intersecting(&arc));
+        }
+    }
+}
