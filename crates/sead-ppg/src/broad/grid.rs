@@ -30,10 +30,25 @@ pub(super) struct Grid {
     slack_m: f64,
     /// `items[starts[c]..starts[c + 1]]` are the circles of cell `c = iy * nx + ix`.
     starts: Vec<u32>,
-    items: Vec<u32>,
-    /// Every circle's cells, `[x0, x1, y0, y1]` (inclusive): where a walk tells whether it
-    /// has met a circle before without any per-query memory.
+    items: Vec<Item>,
+    /// Every circle's cells, `[x0, x1, y0, y1]` (inclusive).
     rects: Vec<[u16; 4]>,
+}
+
+/// A circle as a cell lists it: a copy of what a walk tests, so that a cell's circles
+/// are read in one sweep of memory.
+#[derive(Clone, Copy, Debug)]
+struct Item {
+    /// Centre, metres.
+    x: f64,
+    y: f64,
+    /// Bounding radius, metres.
+    r: f64,
+    /// The circle's cells, `[x0, x1, y0, y1]` (inclusive): where a walk tells whether it
+    /// has met the circle before without any per-query memory.
+    rect: [u16; 4],
+    /// Index of the circle.
+    id: u32,
 }
 
 /// A cell range `lo..=hi` along one axis (empty when `lo > hi`).
@@ -65,6 +80,25 @@ struct Walk {
     range_u: (f64, f64),
     range_v: (f64, f64),
     slack_m: f64,
+    /// Unit direction `(b - a) / |b - a|` (`(1, 0)` for a point) and the length, metres.
+    dir: [f64; 2],
+    len_m: f64,
+}
+
+impl Walk {
+    /// The circle of `it` meets the rectangle around the segment out to its radius
+    /// (grown by the slack): along the segment within `[-r, len + r]`, across it within
+    /// `r`. That contains the disc's every meeting with the segment, and costs a few
+    /// operations and no branch. The rounding of the unit direction and of the products,
+    /// a few ulps of the coordinates, is far below the slack.
+    #[inline(always)]
+    fn near(&self, it: &Item) -> bool {
+        let (cx, cy) = (it.x - self.a[0], it.y - self.a[1]);
+        let r = it.r + self.slack_m;
+        let along = cx * self.dir[0] + cy * self.dir[1];
+        let across = cx * self.dir[1] - cy * self.dir[0];
+        (across.abs() <= r) & (along >= -r) & (along <= self.len_m + r)
+    }
 }
 
 impl Grid {
@@ -126,13 +160,26 @@ impl Grid {
             total += n;
         }
         grid.starts[nx * ny] = total;
-        grid.items = vec![0; total as usize];
+        let blank = Item {
+            x: 0.0,
+            y: 0.0,
+            r: 0.0,
+            rect: [0; 4],
+            id: 0,
+        };
+        grid.items = vec![blank; total as usize];
         let mut fill = grid.starts.clone();
-        for (i, r) in grid.rects.iter().enumerate() {
+        for (i, (r, c)) in grid.rects.iter().zip(circles).enumerate() {
             for iy in r[2]..=r[3] {
                 for ix in r[0]..=r[1] {
                     let slot = &mut fill[usize::from(iy) * nx + usize::from(ix)];
-                    grid.items[*slot as usize] = i as u32;
+                    grid.items[*slot as usize] = Item {
+                        x: c.center.x,
+                        y: c.center.y,
+                        r: c.radius_m,
+                        rect: *r,
+                        id: i as u32,
+                    };
                     *slot += 1;
                 }
             }
@@ -153,15 +200,17 @@ impl Grid {
 
     /// The circles of cell `(ix, iy)`.
     #[inline(always)]
-    fn cell(&self, ix: usize, iy: usize) -> &[u32] {
+    fn cell(&self, ix: usize, iy: usize) -> &[Item] {
         let c = iy * self.n[0] + ix;
         &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
     }
 
-    /// The circles of the cell of the finite point `p`.
+    /// The circles listed in the cell of the finite point `p`.
     #[inline]
-    pub(super) fn at_point(&self, p: Point2) -> &[u32] {
+    pub(super) fn at_point(&self, p: Point2) -> impl Iterator<Item = usize> + '_ {
         self.cell(self.index(p.x, 0), self.index(p.y, 1))
+            .iter()
+            .map(|it| it.id as usize)
     }
 
     /// Calls `f(i)` once for every circle listed in a cell that the finite segment `a`-`b`
@@ -189,30 +238,40 @@ impl Grid {
         let mut prev = Span::EMPTY;
         for k in first..=last {
             let span = self.span(&walk, k);
+            let back = k > first;
             for m in span.lo..=span.hi {
                 let (ix, iy) = if u == 0 { (k, m) } else { (m, k) };
-                for &i in self.cell(ix, iy) {
-                    let r = self.rects[i as usize];
-                    let (u0, v0, v1) = (
-                        usize::from(r[2 * u]),
-                        usize::from(r[2 * v]),
-                        usize::from(r[2 * v + 1]),
-                    );
-                    // An earlier cell of this line lies in the box.
-                    if m > v0.max(span.lo) {
-                        continue;
+                for chunk in self.cell(ix, iy).chunks(64) {
+                    // Which of the cell's circles are met here first and near the
+                    // segment: computed without a branch, then visited bit by bit.
+                    let mut bits = 0u64;
+                    for (j, it) in chunk.iter().enumerate() {
+                        let (u0, v0, v1) = (
+                            usize::from(it.rect[2 * u]),
+                            usize::from(it.rect[2 * v]),
+                            usize::from(it.rect[2 * v + 1]),
+                        );
+                        // No earlier cell of this line, nor the line before, lies in
+                        // the circle's box.
+                        let fresh =
+                            (m <= v0.max(span.lo)) & !(back & (k > u0) & prev.meets(v0, v1));
+                        bits |= u64::from(fresh & walk.near(it)) << j;
                     }
-                    // An earlier line's span meets the box (the line before is at hand;
-                    // the ones before it are computed again, exactly as they were).
-                    if k > u0 && k > first {
-                        if prev.meets(v0, v1) {
+                    while bits != 0 {
+                        let it = &chunk[bits.trailing_zeros() as usize];
+                        bits &= bits - 1;
+                        // The lines before the line before (a circle taller than a cell):
+                        // computed again, exactly as they were.
+                        let (u0, v0, v1) = (
+                            usize::from(it.rect[2 * u]).max(first),
+                            usize::from(it.rect[2 * v]),
+                            usize::from(it.rect[2 * v + 1]),
+                        );
+                        if u0 + 1 < k && (u0..k - 1).any(|j| self.span(&walk, j).meets(v0, v1)) {
                             continue;
                         }
-                        if (u0.max(first)..k - 1).any(|j| self.span(&walk, j).meets(v0, v1)) {
-                            continue;
-                        }
+                        n += f(it.id as usize);
                     }
-                    n += f(i as usize);
                 }
             }
             prev = span;
@@ -235,12 +294,11 @@ impl Grid {
         let mut n = 0;
         for iy in y0..=y1 {
             for ix in x0..=x1 {
-                for &i in self.cell(ix, iy) {
-                    let r = self.rects[i as usize];
-                    let first_x = usize::from(r[0]).max(x0);
-                    let first_y = usize::from(r[2]).max(y0);
+                for it in self.cell(ix, iy) {
+                    let first_x = usize::from(it.rect[0]).max(x0);
+                    let first_y = usize::from(it.rect[2]).max(y0);
                     if ix == first_x && iy == first_y {
-                        n += f(i as usize);
+                        n += f(it.id as usize);
                     }
                 }
             }
@@ -267,7 +325,15 @@ impl Grid {
         let u = usize::from(dy.abs() > dx.abs());
         let (du, dv) = if u == 0 { (dx, dy) } else { (dy, dx) };
         let (rx, ry) = (ordered(a.x, b.x), ordered(a.y, b.y));
+        let len_m = (dx * dx + dy * dy).sqrt();
+        let dir = if len_m > 0.0 {
+            [dx / len_m, dy / len_m]
+        } else {
+            [1.0, 0.0]
+        };
         Walk {
+            dir,
+            len_m,
             u,
             a: [a.x, a.y],
             slope: if du != 0.0 { dv / du } else { 0.0 },

@@ -363,8 +363,7 @@ impl CircleIndex {
         match &self.grid {
             Some(grid) => grid
                 .at_point(p)
-                .iter()
-                .map(|&i| usize::from(self.point_hit(threats, i as usize, p, inner)))
+                .map(|i| usize::from(self.point_hit(threats, i, p, inner)))
                 .sum(),
             None => (0..threats.len())
                 .map(|i| usize::from(self.point_hit(threats, i, p, inner)))
