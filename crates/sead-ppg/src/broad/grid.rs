@@ -9,12 +9,12 @@ use super::{circle_bounds, clamped_index, rounding_slack};
 const MAX_CELLS_PER_SIDE: usize = 256;
 
 /// Cell side over the median circle diameter. A segment's walk costs per line and per
-/// cell (the span, the cell's range, a branch each) more than per listed circle (its box
-/// check and circle test), so cells larger than the circles pay: on the 2 000-threat
-/// field of the scaling bench (median diameter about 400 m, paths of 20 to 50 km) the
-/// fitness took 7.0 ms at 1 diameter, 6.0 at 2, 5.0 at 3, 4.9 at 4 and 5.6 at 6 (one
-/// loaded run; 54 lines, 76 cells, 365 listed and 296 tested circles per evaluation at 4).
-const CELL_OVER_DIAMETER: f64 = 4.0;
+/// cell (the span, the cell's range) more than per listed circle (a branch-free box and
+/// rectangle check), so cells larger than the circles pay: on the 2 000-threat field of
+/// the scaling bench (median diameter about 400 m, paths of 20 to 50 km) the fitness took
+/// 5.7 ms at 1.5 diameters, 3.8-4.0 at 2, 3.0 at 3, 2.8-3.7 at 4, 2.6-3.4 at 6, 3.4 at 8
+/// and 3.7 at 12 (loaded runs, load 8 on 2 cores); at 200 threats 6 is also the best.
+const CELL_OVER_DIAMETER: f64 = 6.0;
 
 /// Square cells over the circles' boxes, each listing the circles whose box meets it
 /// (grown by a rounding slack), in compressed rows.
@@ -31,8 +31,6 @@ pub(super) struct Grid {
     /// `items[starts[c]..starts[c + 1]]` are the circles of cell `c = iy * nx + ix`.
     starts: Vec<u32>,
     items: Vec<Item>,
-    /// Every circle's cells, `[x0, x1, y0, y1]` (inclusive).
-    rects: Vec<[u16; 4]>,
 }
 
 /// A circle as a cell lists it: a copy of what a walk tests, so that a cell's circles
@@ -129,8 +127,9 @@ impl Grid {
             slack_m,
             starts: vec![0; nx * ny + 1],
             items: Vec::new(),
-            rects: Vec::with_capacity(circles.len()),
         };
+        // Every circle's cells, `[x0, x1, y0, y1]` (inclusive).
+        let mut rects = Vec::with_capacity(circles.len());
         for c in circles {
             let s = c.radius_m + slack_m;
             let (p, q) = (
@@ -138,7 +137,7 @@ impl Grid {
                 [c.center.x + s, c.center.y + s],
             );
             // Fewer than 2^16 cells per side.
-            grid.rects.push([
+            rects.push([
                 grid.index(p[0], 0) as u16,
                 grid.index(q[0], 0) as u16,
                 grid.index(p[1], 1) as u16,
@@ -147,7 +146,7 @@ impl Grid {
         }
         // Two passes: count per cell, then fill.
         let mut counts = vec![0u32; nx * ny];
-        for r in &grid.rects {
+        for r in &rects {
             for iy in r[2]..=r[3] {
                 for ix in r[0]..=r[1] {
                     counts[usize::from(iy) * nx + usize::from(ix)] += 1;
@@ -169,7 +168,7 @@ impl Grid {
         };
         grid.items = vec![blank; total as usize];
         let mut fill = grid.starts.clone();
-        for (i, (r, c)) in grid.rects.iter().zip(circles).enumerate() {
+        for (i, (r, c)) in rects.iter().zip(circles).enumerate() {
             for iy in r[2]..=r[3] {
                 for ix in r[0]..=r[1] {
                     let slot = &mut fill[usize::from(iy) * nx + usize::from(ix)];
