@@ -390,12 +390,20 @@ impl CircleIndex {
             }
             return n;
         }
+        self.count_segment_unmasked(threats, &seg, inner)
+    }
+
+    /// [`CircleIndex::count_segment`] of a valid segment without band masks: the grid's
+    /// walk, or the scan of every circle. Kept out of line, so that the masks' few
+    /// instructions inline into the fitness.
+    #[inline(never)]
+    fn count_segment_unmasked(&self, threats: &[Threat], seg: &Segment, inner: bool) -> usize {
         match &self.grid {
-            Some(grid) => grid.sum_along(a, b, |i| {
-                usize::from(self.segment_hit(threats, i, &seg, inner))
+            Some(grid) => grid.sum_along(seg.start, seg.end, |i| {
+                usize::from(self.segment_hit(threats, i, seg, inner))
             }),
             None => (0..threats.len())
-                .map(|i| usize::from(self.segment_hit(threats, i, &seg, inner)))
+                .map(|i| usize::from(self.segment_hit(threats, i, seg, inner)))
                 .sum(),
         }
     }
