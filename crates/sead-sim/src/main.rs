@@ -140,6 +140,11 @@ struct PlanArgs {
     /// it cannot separate ends with exit code 3.
     #[arg(long)]
     min_separation_m: Option<f64>,
+    /// Keep the earliest common arrival (the ETA) even when two UAVs cannot be separated
+    /// there: without it the planner may delay a simultaneous or offset arrival, by at most
+    /// half the ETA, to separate them, and says so (the scenario's earliest_arrival).
+    #[arg(long)]
+    earliest_arrival: bool,
 }
 
 fn parse_planner(name: &str) -> Result<sead_ppg::PlannerKind, String> {

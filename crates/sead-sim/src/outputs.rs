@@ -191,6 +191,9 @@ pub fn summary_markdown(report: &Report) -> String {
         seconds_text(o.max_eta_error_s),
         yes_no(o.verified)
     );
+    if let Some(d) = &o.arrival_delay {
+        let _ = writeln!(out, "Separation: {}.\n", d.action);
+    }
     let _ = writeln!(out, "## Rendezvous (the paper's Table 8)\n");
     let _ = writeln!(
         out,

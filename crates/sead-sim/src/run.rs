@@ -112,6 +112,9 @@ pub struct RunOptions {
     /// `--min-separation-m`: replaces the scenario's `separation_m`, the distance every pair
     /// of flying UAVs keeps, metres (recorded as an override).
     pub min_separation_m: Option<f64>,
+    /// `--earliest-arrival`: keep the earliest common arrival (sets the scenario's
+    /// `earliest_arrival`; recorded as an override).
+    pub earliest_arrival: bool,
 }
 
 /// Why a run did not produce a mission.
@@ -264,6 +267,13 @@ pub fn plan_run_observed(
         applied.push(Override {
             option: "--min-separation-m".to_owned(),
             value: separation_m.to_string(),
+        });
+    }
+    if options.earliest_arrival {
+        planned.earliest_arrival = true;
+        applied.push(Override {
+            option: "--earliest-arrival".to_owned(),
+            value: "true".to_owned(),
         });
     }
     check_command_line(options, &planned.planner).map_err(RunError::Invalid)?;

@@ -191,6 +191,13 @@ fn write_settings(f: &mut fmt::Formatter<'_>, s: &ValidScenario) -> fmt::Result 
             layers.join(", ")
         )?;
     }
+    // Shown only when set, so that other summaries read as before.
+    if s.earliest_arrival() {
+        writeln!(
+            f,
+            "earliest arrival: the common arrival is never delayed to separate UAVs"
+        )?;
+    }
     match s.arrival() {
         ArrivalMode::Simultaneous => writeln!(f, "arrival: simultaneous"),
         ArrivalMode::Offsets { .. } => {

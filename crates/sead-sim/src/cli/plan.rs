@@ -101,6 +101,7 @@ pub fn plan(args: &PlanArgs, quiet: bool) -> Result<(), Failure> {
             deadline_s: args.deadline_s,
         },
         min_separation_m: args.min_separation_m,
+        earliest_arrival: args.earliest_arrival,
     };
     if let Ok(valid) = scenario.validate() {
         for warning in valid.unit_warnings() {

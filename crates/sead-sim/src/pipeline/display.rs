@@ -152,6 +152,9 @@ impl MissionPlan {
                 if sep.held() { "kept" } else { "NOT kept" }
             )?;
         }
+        if let Some(d) = &sep.arrival_delay {
+            writeln!(f, "Separation: {}", d.action())?;
+        }
         for r in &sep.resolved {
             writeln!(
                 f,

@@ -17,6 +17,11 @@
 //!    checked exactly; otherwise the plan fails with a clear error. Stages 1-2 give each
 //!    UAV's [`UavPath`] (module `plan`).
 //! 3. **Rendezvous** (sead-rendezvous): ETA, speed control, circling or detour.
+//!    **Separation** (modules `separate` and `arrival`): every pair kept its separation
+//!    apart by speed profiles or holding loops that keep each arrival time; a pair left
+//!    unseparated at the earliest common arrival (the ETA) has stages 3 and 4 run again at
+//!    a later one (`ETA +` [`ARRIVAL_DELAYS_S`]), unless the arrival is a time on target
+//!    or the scenario sets `earliest_arrival`.
 //! 4. **Verification** ([`UavCheck`], module `verify`), from the final primitives only: continuity, end poses,
 //!    exact exposure, speeds in range, turn radius >= v / omega at the speed flown, arrival
 //!    times.
@@ -25,6 +30,7 @@
 //!    shares no code path with the exact primitive queries), and the closest approach between
 //!    UAVs.
 
+mod arrival;
 mod display;
 mod plan;
 mod rescue;
@@ -35,17 +41,14 @@ mod verify;
 use std::collections::BTreeMap;
 
 use sead_ppg::{FlyableError, PathObjective, PlanStatus, PlannerKind, PpgError};
-use sead_rendezvous::{
-    ArrivalMode, Leg, RendezvousError, RendezvousParams, Schedule, SwarmRng, arrive_at,
-    check_time_on_target, target_times_s,
-};
-use sead_swarm::{derive_rng, fork_rng};
+use sead_rendezvous::{RendezvousError, Schedule};
 
-use crate::scenario::{ValidScenario, ValidUav};
+use crate::scenario::ValidScenario;
 
+pub use arrival::{ARRIVAL_DELAYS_S, MAX_ARRIVAL_DELAY_FRACTION};
 pub(crate) use display::error_chain;
 pub use plan::{UavPath, planner_config};
-pub use separate::{PairApproach, ResolvedConflict, SeparationStage};
+pub use separate::{ArrivalDelay, PairApproach, ResolvedConflict, SeparationStage};
 pub use simulate::{Simulation, UavFlight};
 pub use verify::UavCheck;
 
@@ -409,14 +412,22 @@ pub fn plan_mission_excluding(
         }
     }
     observer(Progress::Stage(Stage::Rendezvous));
-    let (mut schedule, paths) = coordinate_arrival(scenario, paths, &mut failures)?;
-    if paths.is_empty() {
+    let mut coordinated = arrival::coordinate_arrival(scenario, paths, &mut failures)?;
+    if coordinated.paths.is_empty() {
         return Err(PipelineError::NoUavPlanned { failures });
     }
     // Scenario order, whatever the stage each UAV failed at.
     failures.sort_by_key(|f| scenario.uav(&f.uav_id).map_or(usize::MAX, |u| u.index));
     observer(Progress::Stage(Stage::Separation));
-    let separation = separate::separate_uavs(scenario, &paths, &mut schedule)?;
+    let mut separation =
+        separate::separate_uavs(scenario, &coordinated.paths, &mut coordinated.schedule)?;
+    // Only a plan left unseparated at the earliest arrival is re-planned later, so every
+    // plan that separates at the ETA is unchanged.
+    if let Some((delayed, stage)) = arrival::delay_arrival(scenario, &coordinated, &separation)? {
+        coordinated.schedule = delayed;
+        separation = stage;
+    }
+    let (schedule, paths) = (coordinated.schedule, coordinated.paths);
     observer(Progress::Stage(Stage::Verification));
     let checks = verify::verify_all(scenario, &schedule);
     observer(Progress::Stage(Stage::Simulation));
@@ -430,93 +441,4 @@ pub fn plan_mission_excluding(
         simulation,
         failures,
     })
-}
-
-/// The rendezvous stage: every planned UAV's leg from its flyable chain, coordinated in the
-/// arrival mode of the scenario with the stream after every UAV's planning stream (one
-/// stream forked per leg, in order, as [`sead_rendezvous::coordinate`] does). A UAV whose
-/// leg or maneuver fails joins `failures`; the schedule and the paths returned hold the
-/// others.
-fn coordinate_arrival(
-    scenario: &ValidScenario,
-    paths: Vec<UavPath>,
-    failures: &mut Vec<UavFailure>,
-) -> Result<(Schedule, Vec<UavPath>), PipelineError> {
-    let mut legs = Vec::with_capacity(paths.len());
-    let mut kept = Vec::with_capacity(paths.len());
-    for p in paths {
-        let Some(uav) = scenario.uav(&p.uav_id) else {
-            continue;
-        };
-        match Leg::from_chain(uav.uav_id.clone(), &p.chain, uav.airframe)
-            .and_then(|leg| leg.with_launch_s(uav.launch_s))
-        {
-            Ok(leg) => {
-                legs.push(leg);
-                kept.push(p);
-            }
-            Err(e) => failures.push(UavFailure::new(&uav.uav_id, e.into())),
-        }
-    }
-    let empty = Schedule {
-        reference_s: 0.0,
-        uavs: Vec::new(),
-    };
-    if legs.is_empty() {
-        return Ok((empty, kept));
-    }
-    let mut rng = derive_rng(scenario.planner().seed, scenario.uavs().len() as u64);
-    let params = RendezvousParams::default();
-    let mode = arrival_of_planned(scenario.arrival(), &legs);
-    let (reference_s, targets) = target_times_s(&legs, &mode, params.reference_s)?;
-    if let Some(requested_s) = mode.requested_s() {
-        check_time_on_target(&legs, &targets, reference_s, requested_s)?;
-    }
-    let streams: Vec<SwarmRng> = legs.iter().map(|_| fork_rng(&mut rng)).collect();
-    let mut uavs = Vec::with_capacity(legs.len());
-    let mut paths = Vec::with_capacity(legs.len());
-    for (((leg, &t), mut uav_rng), path) in legs.iter().zip(&targets).zip(streams).zip(kept) {
-        // A UAV's maneuvers are checked against its own field (its threats inflated by its
-        // own safety radius), as its path was planned and is verified: checking them against
-        // the widest margin of the team blocked every loop and detour near a threat the
-        // UAV's path skims (a study scenario failed with 64 of 64 detours "blocked").
-        let Some(field) = scenario.uav(leg.uav_id()).map(ValidUav::threat_field) else {
-            continue;
-        };
-        match arrive_at(leg, t, field, &params, &mut uav_rng) {
-            Ok(s) => {
-                uavs.push(s);
-                paths.push(path);
-            }
-            Err(e) => failures.push(UavFailure::new(leg.uav_id(), e.into())),
-        }
-    }
-    Ok((Schedule { reference_s, uavs }, paths))
-}
-
-/// The arrival mode restricted to the UAVs that have a leg (offsets of failed UAVs
-/// dropped).
-fn arrival_of_planned(mode: &ArrivalMode, legs: &[Leg]) -> ArrivalMode {
-    match mode {
-        ArrivalMode::Offsets { offsets_s } => ArrivalMode::Offsets {
-            offsets_s: offsets_of_planned(offsets_s, legs),
-        },
-        ArrivalMode::TimeOnTarget { at_s, offsets_s } => ArrivalMode::TimeOnTarget {
-            at_s: *at_s,
-            offsets_s: offsets_of_planned(offsets_s, legs),
-        },
-        other => other.clone(),
-    }
-}
-
-/// `offsets_s` without the UAVs that have no leg.
-fn offsets_of_planned(
-    offsets_s: &std::collections::BTreeMap<String, f64>,
-    legs: &[Leg],
-) -> std::collections::BTreeMap<String, f64> {
-    offsets_s
-        .iter()
-        .filter(|(id, _)| legs.iter().any(|l| l.uav_id() == id.as_str()))
-        .map(|(id, &o)| (id.clone(), o))
-        .collect()
 }

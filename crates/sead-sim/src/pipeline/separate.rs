@@ -79,6 +79,33 @@ impl ResolvedConflict {
     }
 }
 
+/// The common arrival moved past the earliest feasible time (the ETA of Eq. 19) because
+/// some pair could not be separated there (see [`super::ARRIVAL_DELAYS_S`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrivalDelay {
+    /// How much later the UAVs arrive than the earliest common time, seconds.
+    pub delay_s: f64,
+    /// The earliest common (reference) time, seconds.
+    pub earliest_s: f64,
+    /// The pairs that were not separated at the earliest time, in pair order.
+    pub pairs: Vec<(String, String)>,
+}
+
+impl ArrivalDelay {
+    /// What was done, in words (the same text in stdout, `summary.md` and `report.json`).
+    pub fn action(&self) -> String {
+        let pairs: Vec<String> = self.pairs.iter().map(|(a, b)| format!("{a}/{b}")).collect();
+        format!(
+            "arrival delayed by {:.0} s (reference {:.1} s instead of the earliest {:.1} s) to \
+             separate {}",
+            self.delay_s,
+            self.earliest_s + self.delay_s,
+            self.earliest_s,
+            pairs.join(", ")
+        )
+    }
+}
+
 /// What the separation stage did.
 #[derive(Clone, Debug)]
 pub struct SeparationStage {
@@ -91,6 +118,8 @@ pub struct SeparationStage {
     /// The pairs still closer than the separation: each a
     /// [`PipelineError::NotSeparated`].
     pub unresolved: Vec<PipelineError>,
+    /// The common arrival was delayed to separate every pair, or `None` (the earliest).
+    pub arrival_delay: Option<ArrivalDelay>,
 }
 
 impl SeparationStage {
@@ -221,5 +250,6 @@ pub(super) fn separate_uavs(
         approaches,
         resolved,
         unresolved,
+        arrival_delay: None,
     })
 }

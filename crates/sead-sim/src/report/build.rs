@@ -5,11 +5,11 @@ use sead_ppg::PathObjective;
 use sead_rendezvous::{Maneuver, PathChange, SpeedProfile, UavSchedule};
 
 use super::{
-    AirframeReport, CheckReport, ClearanceReport, ClosestApproach, ConflictReport, FORMAT_VERSION,
-    FailedUavReport, Generator, HoldingLoopReport, ManeuverReport, Outcome, Override, PathPiece,
-    PlanningStatistics, PointReport, PoseReport, Report, RunSettings, ScenarioEcho,
-    SpeedChangeReport, SpeedSection, SwarmObjective, TimeWindowReport, TurnDirection, UavReport,
-    UavStatistics, UavStatus, scenario_sha256,
+    AirframeReport, ArrivalDelayReport, CheckReport, ClearanceReport, ClosestApproach,
+    ConflictReport, FORMAT_VERSION, FailedUavReport, Generator, HoldingLoopReport, ManeuverReport,
+    Outcome, Override, PathPiece, PlanningStatistics, PointReport, PoseReport, Report, RunSettings,
+    ScenarioEcho, SpeedChangeReport, SpeedSection, SwarmObjective, TimeWindowReport, TurnDirection,
+    UavReport, UavStatistics, UavStatus, scenario_sha256,
 };
 use crate::pipeline::{
     MissionPlan, PipelineError, PipelineOptions, UavCheck, UavFlight, UavPath, error_chain,
@@ -158,6 +158,20 @@ pub fn report_from_plan(input: &ReportInput<'_>) -> (Report, Vec<Vec<FlightSampl
             min_clearance_m,
             samples,
             samples_in_threat,
+            arrival_delay: plan
+                .separation
+                .arrival_delay
+                .as_ref()
+                .map(|d| ArrivalDelayReport {
+                    delay_s: d.delay_s,
+                    earliest_time_s: d.earliest_s,
+                    pairs: d
+                        .pairs
+                        .iter()
+                        .map(|(a, b)| [a.clone(), b.clone()])
+                        .collect(),
+                    action: d.action(),
+                }),
         },
         uavs,
         failed_uavs,

@@ -155,7 +155,8 @@ pub struct Outcome {
     /// No two planned UAVs came closer than `settings.separation_m` (certified).
     pub separation_held: bool,
     /// The common reference time: the ETA (simultaneous arrival, paper Eq. 19) or the
-    /// sequential reference, seconds.
+    /// sequential reference, seconds; later by `arrival_delay.delay_s` when the arrival was
+    /// delayed to separate UAVs.
     pub reference_time_s: f64,
     /// Largest absolute ETA error over the UAVs, seconds.
     pub max_eta_error_s: f64,
@@ -166,6 +167,24 @@ pub struct Outcome {
     pub samples: usize,
     /// Simulated samples inside a threat (0 for a verified mission).
     pub samples_in_threat: usize,
+    /// The common arrival was delayed past the earliest time to separate every pair;
+    /// absent when the UAVs arrive at the earliest time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arrival_delay: Option<ArrivalDelayReport>,
+}
+
+/// A common arrival delayed past the earliest time (the ETA) because some pair could not be
+/// separated there; `reference_time_s` is the delayed time.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ArrivalDelayReport {
+    /// How much later than the earliest common time the UAVs arrive, seconds.
+    pub delay_s: f64,
+    /// The earliest common time, seconds.
+    pub earliest_time_s: f64,
+    /// The pairs that could not be separated at the earliest time, `[a, b]`.
+    pub pairs: Vec<[String; 2]>,
+    /// What was done, in words.
+    pub action: String,
 }
 
 /// A point in the local frame, metres.

@@ -86,6 +86,11 @@ pub struct Scenario {
     /// When the UAVs must arrive; simultaneous by default (the paper).
     #[serde(default)]
     pub arrival: ArrivalMode,
+    /// Keep the earliest common arrival (the ETA of Eq. 19) even when two UAVs cannot be
+    /// separated there (default `false`: the planner may then delay the common arrival, by
+    /// at most half the ETA, and says so; a `TimeOnTarget` arrival is never delayed).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub earliest_arrival: bool,
     /// The distance every pair of UAVs keeps while both fly, metres (>= 0; default
     /// [`DEFAULT_SEPARATION_M`], 100 m). Verification measures every pair's closest approach
     /// with a certified bound; the planner changes speed profiles to keep it.

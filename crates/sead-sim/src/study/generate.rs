@@ -309,6 +309,7 @@ fn draw(options: &GenerateOptions, index: usize, rng: &mut SwarmRng) -> Result<S
         default_altitude_m: None,
         separation_m: None,
         separation_layers: Vec::new(),
+        earliest_arrival: false,
         safety_radius_m: None,
         uavs,
         targets,

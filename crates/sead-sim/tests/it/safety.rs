@@ -12,11 +12,17 @@ use serde_json::Value;
 use crate::fixtures_dir;
 
 fn run(fixture: &str) -> (Output, PathBuf) {
+    run_file(&format!("safety/{fixture}.ron"), &[])
+}
+
+/// `sead plan` on the fixture `name` (a path under `fixtures/`) with `extra` options.
+fn run_file(name: &str, extra: &[&str]) -> (Output, PathBuf) {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
         .join("sead-it-safety")
-        .join(fixture);
+        .join(name.replace(['/', '.'], "-"))
+        .join(extra.join(""));
     let _ = std::fs::remove_dir_all(&dir);
-    let file = fixtures_dir().join(format!("safety/{fixture}.ron"));
+    let file = fixtures_dir().join(name);
     let out = Command::new(env!("CARGO_BIN_EXE_sead"))
         .args([
             "plan",
@@ -24,6 +30,7 @@ fn run(fixture: &str) -> (Output, PathBuf) {
             "--out",
             dir.to_str().unwrap(),
         ])
+        .args(extra)
         .env("NO_COLOR", "1")
         .output()
         .unwrap();
@@ -115,6 +122,55 @@ fn a_pair_that_cannot_be_separated_is_named_with_where_when_and_how_much() {
     for u in r["uavs"].as_array().unwrap() {
         assert_eq!(u["status"], "not_verified");
     }
+}
+
+#[test]
+fn a_delayed_arrival_is_stated_in_stdout_summary_and_report_and_can_be_forbidden() {
+    let (out, dir) = run_file("study/separation-arrival-delay.ron", &[]);
+    let stdout = text(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}\n{}",
+        text(&out.stderr)
+    );
+    let said = "arrival delayed by 40 s (reference 351.2 s instead of the earliest 311.2 s) to \
+                separate U5/U7";
+    assert!(stdout.contains(&format!("Separation: {said}")), "{stdout}");
+    let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap();
+    assert!(
+        summary.contains(&format!("Separation: {said}.")),
+        "{summary}"
+    );
+    let r = report(&dir);
+    let delay = &r["outcome"]["arrival_delay"];
+    assert_eq!(delay["delay_s"], 40.0);
+    assert_eq!(delay["pairs"][0][0], "U5");
+    assert_eq!(delay["pairs"][0][1], "U7");
+    assert_eq!(delay["action"], said);
+    let reference = r["outcome"]["reference_time_s"].as_f64().unwrap();
+    let earliest = delay["earliest_time_s"].as_f64().unwrap();
+    assert!((reference - earliest - 40.0).abs() < 1e-9);
+    let (out, dir) = run_file(
+        "study/separation-arrival-delay.ron",
+        &["--earliest-arrival"],
+    );
+    let stderr = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("UAVs U5 and U7"), "{stderr}");
+    let r = report(&dir);
+    assert!(
+        r["outcome"].get("arrival_delay").is_none(),
+        "{}",
+        r["outcome"]
+    );
+    let overrides = r["settings"]["overrides"].as_array().unwrap();
+    assert!(
+        overrides
+            .iter()
+            .any(|o| o["option"] == "--earliest-arrival"),
+        "{overrides:?}"
+    );
 }
 
 #[test]

@@ -277,3 +277,45 @@ fn study_fixtures_that_once_failed_plan_and_verify() {
         assert!(plan.verified(), "{} is not verified", s.id);
     }
 }
+
+/// `fixtures/study/separation-arrival-delay.ron` (a study run once not separated): U5 and U7
+/// meet almost head-on, U7 sets the ETA and U5 has less time to spare than a holding circle,
+/// so the pair is separated only by a later common arrival (40 s, U5 then holds); with
+/// `earliest_arrival` the plan keeps the ETA and reports the pair.
+#[test]
+fn a_pair_inseparable_at_the_eta_is_separated_by_a_later_arrival_unless_forbidden() {
+    use sead_sim::pipeline::{PipelineError, PipelineOptions, plan_mission};
+    let file = crate::fixtures_dir().join("study/separation-arrival-delay.ron");
+    let mut s = sead_sim::scenario::load_file(file).unwrap();
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(plan.verified());
+    let delay = plan.separation.arrival_delay.clone().unwrap();
+    assert_eq!(delay.delay_s, 40.0);
+    assert_eq!(delay.pairs, [("U5".to_owned(), "U7".to_owned())]);
+    let reference_s = plan.schedule.reference_s;
+    assert!((reference_s - delay.earliest_s - 40.0).abs() < 1e-9);
+    for u in &plan.schedule.uavs {
+        assert!((u.arrival_s - reference_s).abs() < 1e-6, "{}", u.uav_id);
+    }
+    assert!(
+        plan.separation
+            .resolved
+            .iter()
+            .any(|r| r.changed_uav == "U5" && r.action().contains("holds")),
+        "{:?}",
+        plan.separation.resolved
+    );
+    s.earliest_arrival = true;
+    let plan = plan_mission(&s.validate().unwrap(), &PipelineOptions::default()).unwrap();
+    assert!(!plan.verified() && plan.paths_verified());
+    assert!(plan.separation.arrival_delay.is_none());
+    assert!((plan.schedule.reference_s - delay.earliest_s).abs() < 1e-12);
+    assert!(
+        matches!(
+            &plan.separation.unresolved[..],
+            [PipelineError::NotSeparated { uav_a, uav_b, .. }] if uav_a == "U5" && uav_b == "U7"
+        ),
+        "{:?}",
+        plan.separation.unresolved
+    );
+}

@@ -72,6 +72,7 @@ pub(super) fn assemble(s: &Scenario, origin_name: &str, checked: Checked) -> Opt
         threat_field: ThreatField::new(threats),
         planner: s.planner.clone(),
         arrival: s.arrival.clone(),
+        earliest_arrival: s.earliest_arrival,
         separation_m: checked.separation_m,
         separation_layers: s.separation_layers.clone(),
     })

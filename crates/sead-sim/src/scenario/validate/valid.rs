@@ -141,6 +141,7 @@ pub struct ValidScenario {
     pub(super) threat_field: ThreatField,
     pub(super) planner: PlannerSettings,
     pub(super) arrival: ArrivalMode,
+    pub(super) earliest_arrival: bool,
     pub(super) separation_m: f64,
     pub(super) separation_layers: Vec<crate::scenario::SeparationLayer>,
 }
@@ -261,6 +262,12 @@ impl ValidScenario {
     /// pair of layers twice).
     pub fn separation_layers(&self) -> &[crate::scenario::SeparationLayer] {
         &self.separation_layers
+    }
+
+    /// The common arrival must be the earliest feasible one (the scenario's
+    /// `earliest_arrival`): the separation stage may not delay it.
+    pub fn earliest_arrival(&self) -> bool {
+        self.earliest_arrival
     }
 
     /// The separation UAVs `a` and `b` keep while both fly, metres: the `separation_layers`
