@@ -270,6 +270,8 @@ fn without_its_layer_rule_the_layered_pair_cannot_be_separated() {
     let file = fixtures_dir().join("safety/layers.ron");
     let mut s = sead_sim::scenario::load_file(&file).unwrap();
     s.separation_layers.clear();
+    // At their earliest arrival: 5 s later both fixed-speed UAVs detour and are separated.
+    s.earliest_arrival = true;
     let valid = s.validate().unwrap();
     let plan = sead_sim::pipeline::plan_mission(&valid, &Default::default()).unwrap();
     assert!(!plan.separation.held());
