@@ -4,43 +4,85 @@
 //!
 //! ```sh
 //! cargo run --release -p sead-sim --example separation_diagnosis -- scenario.ron [seed]
+//! cargo run --release -p sead-sim --example separation_diagnosis
 //! ```
+//!
+//! Without arguments it diagnoses the workspace's `fixtures/study/separation-arrival-delay.ron`
+//! (a pair that only a later common arrival separates) twice: held to the earliest arrival,
+//! where the pair is left unseparated, and as the pipeline plans it, 40 s later. Outside the
+//! workspace (the crate on its own) it falls back to the embedded paper scenario.
 
+use std::path::Path;
 use std::process::ExitCode;
 
 use sead_sim::pipeline::{PipelineError, PipelineOptions, plan_mission};
-use sead_sim::scenario;
+use sead_sim::scenario::{self, PAPER_SEAD_NAME, PAPER_SEAD_RON, Scenario};
+
+/// The study fixture of a pair inseparable at the ETA, when run from the workspace.
+const WORKSPACE_FIXTURE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../fixtures/study/separation-arrival-delay.ron"
+);
 
 fn main() -> ExitCode {
     let mut args = std::env::args().skip(1);
-    let Some(path) = args.next() else {
-        eprintln!("usage: separation_diagnosis SCENARIO [SEED]");
-        return ExitCode::FAILURE;
+    let runs: Vec<Scenario> = match args.next() {
+        Some(path) => {
+            let mut s = match scenario::load_file(&path) {
+                Ok(s) => s,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return ExitCode::FAILURE;
+                }
+            };
+            if let Some(seed) = args.next() {
+                match seed.parse() {
+                    Ok(seed) => s.planner.seed = seed,
+                    Err(e) => {
+                        eprintln!("SEED `{seed}`: {e}");
+                        return ExitCode::FAILURE;
+                    }
+                }
+            }
+            vec![s]
+        }
+        None if Path::new(WORKSPACE_FIXTURE).is_file() => {
+            let s = match scenario::load_file(WORKSPACE_FIXTURE) {
+                Ok(s) => s,
+                Err(e) => {
+                    eprintln!("{e}");
+                    return ExitCode::FAILURE;
+                }
+            };
+            let mut held = s.clone();
+            held.earliest_arrival = true;
+            vec![held, s]
+        }
+        None => match scenario::parse_str(PAPER_SEAD_RON, PAPER_SEAD_NAME) {
+            Ok(s) => vec![s],
+            Err(e) => {
+                eprintln!("{e}");
+                return ExitCode::FAILURE;
+            }
+        },
     };
-    let mut s = match scenario::load_file(&path) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("{e}");
+    for s in &runs {
+        if let Err(message) = diagnose(s) {
+            eprintln!("{message}");
             return ExitCode::FAILURE;
         }
-    };
-    if let Some(seed) = args.next().and_then(|a| a.parse().ok()) {
-        s.planner.seed = seed;
     }
-    let valid = match s.validate() {
-        Ok(v) => v,
-        Err(e) => {
-            eprintln!("{e}");
-            return ExitCode::FAILURE;
-        }
-    };
-    let plan = match plan_mission(&valid, &PipelineOptions::default()) {
-        Ok(p) => p,
-        Err(e) => {
-            eprintln!("planning failed: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
+    ExitCode::SUCCESS
+}
+
+/// Plans `s` and prints its separation outcome, with the slack of each unresolved pair.
+fn diagnose(s: &Scenario) -> Result<(), String> {
+    let valid = s.validate().map_err(|e| e.to_string())?;
+    let plan = plan_mission(&valid, &PipelineOptions::default())
+        .map_err(|e| format!("planning failed: {e}"))?;
+    if s.earliest_arrival {
+        println!("held to the earliest arrival (earliest_arrival: true):");
+    }
     let sched = &plan.schedule;
     println!(
         "{}: {} UAVs, reference {:.1} s, verified {}",
@@ -105,5 +147,5 @@ fn main() -> ExitCode {
             println!("  crossing angle {:.0} deg", d.to_degrees());
         }
     }
-    ExitCode::SUCCESS
+    Ok(())
 }
