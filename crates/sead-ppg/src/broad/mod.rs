@@ -17,11 +17,14 @@
 //! touches, line by line across its longer axis, and meets every circle listed there once
 //! (at the first cell of the circle's box that the walk visits), with no candidate list.
 //!
-//! A circle that passes its test then meets the threat's *inner disc*, a disc around the
-//! circle's centre inside the threat's region, shrunk far beyond rounding: a point in it,
-//! or a segment reaching into it, is inside the threat, so it counts without the exact
-//! test (on the scaling bench's 2 000-threat field 30 of the 39 segment hits per
-//! evaluation). Only the rest run the exact test. Either way the answer is the exact count
+//! In a grid's field (and the plain scan) a circle that passes its test then meets the
+//! threat's *inner disc*, a disc around the circle's centre inside the threat's region,
+//! shrunk far beyond rounding: a point in it, or a segment reaching into it, is inside the
+//! threat, so it counts without the exact test (on the scaling bench's 2 000-threat field
+//! 30 of the 39 segment hits per evaluation). Only the rest run the exact test. Band-mask
+//! fields skip the inner disc: there the extra distance test cost more than the exact
+//! tests it saved (callgrind, one IPSO-PPG run on the `ppg` bench's 20-threat field: 63.5 M
+//! instructions with it, 59.6 M without). Either way the answer is the exact count
 //! (a circle contains its threat's region, and every box is grown by a rounding slack, so
 //! skipping a threat whose circle misses never changes a count), so the order of the
 //! candidates cannot change a result.
@@ -349,17 +352,17 @@ impl CircleIndex {
             // Threat::contains is false for a non-finite point.
             return 0;
         }
-        let inner = self.inner_applies(p, p);
         if let Some(masks) = &self.masks {
             let mut n = 0;
             let mut bits = masks.at_point(p);
             while bits != 0 {
                 let i = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
-                n += usize::from(self.point_hit(threats, i, p, inner));
+                n += usize::from(self.point_hit(threats, i, p, false));
             }
             return n;
         }
+        let inner = self.inner_applies(p, p);
         match &self.grid {
             Some(grid) => grid
                 .at_point(p)
@@ -379,18 +382,17 @@ impl CircleIndex {
             // Threat::segment_intersects is false for an invalid segment.
             return 0;
         }
-        let inner = self.inner_applies(a, b);
         if let Some(masks) = &self.masks {
             let mut n = 0;
             let mut bits = masks.along(a, b);
             while bits != 0 {
                 let i = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
-                n += usize::from(self.segment_hit(threats, i, &seg, inner));
+                n += usize::from(self.segment_hit(threats, i, &seg, false));
             }
             return n;
         }
-        self.count_segment_unmasked(threats, &seg, inner)
+        self.count_segment_unmasked(threats, &seg, self.inner_applies(a, b))
     }
 
     /// [`CircleIndex::count_segment`] of a valid segment without band masks: the grid's
@@ -454,12 +456,11 @@ impl CircleIndex {
     pub(crate) fn any_containing(&self, threats: &[Threat], p: Point2) -> bool {
         match &self.masks {
             Some(masks) if p.is_finite() => {
-                let inner = self.inner_applies(p, p);
                 let mut bits = masks.at_point(p);
                 while bits != 0 {
                     let i = bits.trailing_zeros() as usize;
                     bits &= bits - 1;
-                    if self.point_hit(threats, i, p, inner) {
+                    if self.point_hit(threats, i, p, false) {
                         return true;
                     }
                 }
@@ -475,12 +476,11 @@ impl CircleIndex {
         let seg = Segment::new(a, b);
         match &self.masks {
             Some(masks) if seg.is_valid() => {
-                let inner = self.inner_applies(a, b);
                 let mut bits = masks.along(a, b);
                 while bits != 0 {
                     let i = bits.trailing_zeros() as usize;
                     bits &= bits - 1;
-                    if self.segment_hit(threats, i, &seg, inner) {
+                    if self.segment_hit(threats, i, &seg, false) {
                         return true;
                     }
                 }
