@@ -37,6 +37,18 @@ fn run_file(name: &str, extra: &[&str]) -> (Output, PathBuf) {
     (out, dir)
 }
 
+/// The stdout of a run that exited with 0 (both streams shown when it did not).
+fn succeeded(out: &Output) -> String {
+    let stdout = text(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{stdout}\n{}",
+        text(&out.stderr)
+    );
+    stdout
+}
+
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
@@ -63,13 +75,7 @@ fn report(dir: &std::path::Path) -> Value {
 #[test]
 fn a_crossing_at_the_same_time_is_resolved_and_reported() {
     let (out, dir) = run("crossing");
-    let stdout = text(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{stdout}\n{}",
-        text(&out.stderr)
-    );
+    let stdout = succeeded(&out);
     assert!(stdout.contains("Conflict A and B: 0.0 m"), "{stdout}");
     assert!(stdout.contains("resolved: A flies"), "{stdout}");
     let r = report(&dir);
@@ -127,13 +133,7 @@ fn a_pair_that_cannot_be_separated_is_named_with_where_when_and_how_much() {
 #[test]
 fn a_delayed_arrival_is_stated_in_stdout_summary_and_report_and_can_be_forbidden() {
     let (out, dir) = run_file("study/separation-arrival-delay.ron", &[]);
-    let stdout = text(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{stdout}\n{}",
-        text(&out.stderr)
-    );
+    let stdout = succeeded(&out);
     let said = "arrival delayed by 40 s (reference 351.2 s instead of the earliest 311.2 s) to \
                 separate U5/U7";
     assert!(stdout.contains(&format!("Separation: {said}")), "{stdout}");
@@ -217,13 +217,7 @@ fn one_unreachable_uav_leaves_the_others_planned_and_reported() {
 #[test]
 fn a_head_on_pair_is_resolved_by_a_holding_loop_and_reported() {
     let (out, dir) = run("head-on");
-    let stdout = text(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{stdout}\n{}",
-        text(&out.stderr)
-    );
+    let stdout = succeeded(&out);
     assert!(stdout.contains("resolved: A holds: 1"), "{stdout}");
     let r = report(&dir);
     assert_eq!(r["outcome"]["verified"], true);
@@ -248,13 +242,7 @@ fn a_head_on_pair_is_resolved_by_a_holding_loop_and_reported() {
 #[test]
 fn a_layer_separation_applies_to_its_pair() {
     let (out, dir) = run("layers");
-    let stdout = text(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{stdout}\n{}",
-        text(&out.stderr)
-    );
+    let stdout = succeeded(&out);
     assert!(stdout.contains("separation 30 m kept"), "{stdout}");
     let r = report(&dir);
     assert_eq!(r["outcome"]["verified"], true);
